@@ -1,0 +1,134 @@
+"""The YAML spec of a harmonic drive, validated with pydantic v2.
+
+Units: millimetres for lengths, degrees for angles (keys end in ``_deg``); everything else is
+dimensionless. Unknown keys are rejected (``extra="forbid"``), values are frozen, NaN and
+infinity are refused. The math never sees this module: :meth:`DriveSpec.profile_parameters`
+turns a spec into the theory's frozen :class:`~hdcad.theory.parameters.ProfileParameters`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from ..theory.parameters import ArcLengthModel, ProfileParameters
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, validate_default=True)
+
+
+class CircularSplineSpec(_Section):
+    """The rigid internal gear (CS) with involute teeth."""
+
+    tooth_count: int = Field(ge=22, le=2002, description="Zr, number of CS teeth")
+    profile_shift: float = Field(default=0.0, ge=-1.0, le=3.0, description="x_r, profile-shift coefficient")
+    eccentric_distance: float = Field(
+        default=0.0, ge=0.0, le=50.0, description="h_r [mm]: d_r = m·Zr = d_or + 2·h_r (eq 20)"
+    )
+    tooth_height_in_modules: float = Field(
+        default=1.6, gt=0.2, le=3.0, description="CS tooth height (tip to root) in modules"
+    )
+    tip_diameter: float = Field(gt=0.0, le=5000.0, description="CS tip (inner) diameter [mm]")
+
+
+class FlexsplineSpec(_Section):
+    """The flexspline (FS): external teeth on a thin cup."""
+
+    tooth_count: int = Field(ge=20, le=2000, description="Zf, number of FS teeth")
+
+
+class DeformationSpec(_Section):
+    """How the wave generator deforms the FS neutral line."""
+
+    deviation_coefficient: float = Field(
+        gt=0.9, lt=1.2, description="λ, Ishikawa's deviation coefficient: δ = d_of·(λ·i − 1)"
+    )
+
+
+class SolverSpec(_Section):
+    """Numerical settings of the profile solver."""
+
+    arc_length: Literal["paper", "exact"] = Field(
+        default="paper", description="'paper': s = ∫ r dθ (the paper's approximation); 'exact': ∫ √(r² + r'²) dθ"
+    )
+    flank_points: int = Field(default=101, ge=5, le=5001, description="points per conjugate flank")
+
+
+class DriveSpec(_Section):
+    """A whole harmonic drive."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$", description="folder-safe name of the design")
+    description: str = Field(default="", max_length=2000)
+    module: float = Field(ge=0.05, le=10.0, description="m [mm], module of the CS generating rack")
+    pressure_angle_deg: float = Field(default=20.0, ge=10.0, le=35.0, description="α0 [deg], tool pressure angle")
+    circular_spline: CircularSplineSpec
+    flexspline: FlexsplineSpec
+    deformation: DeformationSpec
+    solver: SolverSpec = SolverSpec()
+
+    @model_validator(mode="after")
+    def _cross_checks(self) -> "DriveSpec":
+        from .errors import cross_field_error
+
+        zr, zf = self.circular_spline.tooth_count, self.flexspline.tooth_count
+        diff = zr - zf
+        if diff <= 0 or diff % 2:
+            raise cross_field_error(
+                "circular_spline.tooth_count",
+                zr,
+                f"the CS must have a positive even number of teeth more than the FS ({zf}); "
+                f"the difference is {diff}. Try {zf + 2}",
+            )
+        base_diameter = self.module * zr * math.cos(math.radians(self.pressure_angle_deg))
+        tip = self.circular_spline.tip_diameter
+        if tip <= base_diameter:
+            raise cross_field_error(
+                "circular_spline.tip_diameter",
+                tip,
+                f"the CS tip circle must lie outside the base circle (diameter {base_diameter:.4f} mm) "
+                "so that the whole CS flank is involute",
+            )
+        reference = self.module * zr
+        if not (reference - 3.0 * self.module <= tip <= reference + 3.0 * self.module):
+            raise cross_field_error(
+                "circular_spline.tip_diameter",
+                tip,
+                f"must be within 3 modules of the reference diameter m·Zr = {reference:.4f} mm "
+                f"(allowed {reference - 3 * self.module:.4f}..{reference + 3 * self.module:.4f} mm)",
+            )
+        h_r = self.circular_spline.eccentric_distance
+        if h_r > 6.0 * self.module:
+            raise cross_field_error(
+                "circular_spline.eccentric_distance",
+                h_r,
+                f"must be at most 6 modules ({6 * self.module:.4f} mm); the paper's design uses 2.6 m",
+            )
+        lam, ratio = self.deformation.deviation_coefficient, zr / zf
+        if lam * ratio <= 1.0:
+            raise cross_field_error(
+                "deformation.deviation_coefficient",
+                lam,
+                f"λ·i must exceed 1 so that the FS is stretched along the major axis "
+                f"(λ > Zf/Zr = {zf / zr:.6f})",
+            )
+        return self
+
+    def profile_parameters(self) -> ProfileParameters:
+        """The frozen, radian-based inputs of the theory."""
+        cs = self.circular_spline
+        return ProfileParameters(
+            cs_tooth_count=cs.tooth_count,
+            fs_tooth_count=self.flexspline.tooth_count,
+            module=self.module,
+            pressure_angle=math.radians(self.pressure_angle_deg),
+            cs_profile_shift=cs.profile_shift,
+            deviation_coefficient=self.deformation.deviation_coefficient,
+            eccentric_distance=cs.eccentric_distance,
+            cs_tooth_height=cs.tooth_height_in_modules * self.module,
+            cs_tip_diameter=cs.tip_diameter,
+            arc_length=ArcLengthModel(self.solver.arc_length),
+            flank_points=self.solver.flank_points,
+        )

@@ -1,0 +1,79 @@
+"""Over a sensible parameter space each case satisfies the invariants or raises the documented error."""
+
+import math
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from hdcad.errors import SpecError
+from hdcad.spec.model import DriveSpec
+from hdcad.theory.conjugate import contact_geometry, solve_flanks
+from hdcad.theory.envelope import envelope_points, nearest_envelope_distance
+from hdcad.theory.errors import NoConjugateFlankError
+from hdcad.theory.involute import LEFT, CsToothSpace
+from hdcad.theory.kinematics import PitchCurve
+
+
+@st.composite
+def drive_specs(draw):
+    zf = draw(st.integers(60, 400))
+    zr = zf + 2
+    module = draw(st.floats(0.2, 2.0))
+    alpha = draw(st.floats(15.0, 30.0))
+    shift = draw(st.floats(0.0, 1.5))
+    lam = draw(st.floats(0.99, 1.04))
+    h_r = draw(st.floats(0.0, 4.0)) * module
+    # the paper's proportion: tip circle = generating pitch circle − 4 m, varied by ±0.6 m
+    tip = module * (zr + 2 * shift - 4 + draw(st.floats(-1.2, 1.2)))
+    data = {
+        "name": "fuzz",
+        "module": module,
+        "pressure_angle_deg": alpha,
+        "circular_spline": {
+            "tooth_count": zr,
+            "profile_shift": shift,
+            "eccentric_distance": h_r,
+            "tooth_height_in_modules": draw(st.floats(1.2, 2.0)),
+            "tip_diameter": tip,
+        },
+        "flexspline": {"tooth_count": zf},
+        "deformation": {"deviation_coefficient": lam},
+        "solver": {"flank_points": 41},
+    }
+    return data
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(drive_specs())
+def test_each_case_solves_with_invariants_or_refuses(data):
+    try:
+        params = DriveSpec.model_validate(data).profile_parameters()
+    except Exception as err:  # pydantic wraps our SpecError from cross checks
+        assert "ValidationError" in type(err).__name__ or isinstance(err, SpecError)
+        return
+    try:
+        left, right = solve_flanks(params)
+    except NoConjugateFlankError as err:
+        assert err.reason and err.parameter
+        assert "no conjugate flexspline flank" in str(err)
+        return
+    curve, space = PitchCurve(params), CsToothSpace(params)
+    # ends on the real CS flank, inside it everywhere
+    radius = left.contact_radius
+    assert np.all(radius >= space.tip_radius - 1e-9) and np.all(radius <= space.root_radius + 1e-9)
+    # the flank climbs the tooth monotonically, on the u < 0 side
+    assert np.all(np.diff(left.v) > 0) or np.all(np.diff(left.v) < 0)
+    # mirror symmetry
+    np.testing.assert_allclose(right.u, -left.u[::-1], atol=1e-9)
+    np.testing.assert_allclose(right.v, left.v[::-1], atol=1e-9)
+    # envelope cross-check
+    u, v, _ = envelope_points(curve, space, left.theta[1:-1], "left")
+    assert nearest_envelope_distance(u, v, left.u[1:-1], left.v[1:-1]).max() < 1e-6
+    # the common normal passes through P (law of gearing)
+    geo = contact_geometry(curve, space, left.theta, LEFT)
+    ec = np.stack([geo.x_c - geo.x_e, geo.y_c - geo.y_e])
+    ep = np.stack([geo.x_p - geo.x_e, geo.y_p - geo.y_e])
+    cross = (ec[0] * ep[1] - ec[1] * ep[0]) / (np.linalg.norm(ec, axis=0) * np.linalg.norm(ep, axis=0) + 1e-300)
+    assert np.max(np.abs(cross)) < 1e-9
+    assert math.isfinite(float(left.u.sum()))
