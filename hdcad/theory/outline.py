@@ -36,6 +36,23 @@ class Segment:
     centre: np.ndarray | None = None
     radius: float | None = None
 
+    def resampled(self, n: int | None) -> np.ndarray:
+        """The segment's points resampled to n (None: as stored); the end points are exact."""
+        if n is None or n == len(self.points):
+            return self.points
+        if self.kind == "arc":
+            rel = self.points - self.centre
+            a = np.unwrap(np.arctan2(rel[:, 1], rel[:, 0]))
+            t = np.linspace(a[0], a[-1], n)
+            out = self.centre + self.radius * np.column_stack([np.cos(t), np.sin(t)])
+        else:
+            seg = np.hypot(*np.diff(self.points, axis=0).T)
+            s = np.concatenate([[0.0], np.cumsum(seg)])
+            t = np.linspace(0.0, s[-1], n)
+            out = np.column_stack([np.interp(t, s, self.points[:, 0]), np.interp(t, s, self.points[:, 1])])
+        out[0], out[-1] = self.points[0], self.points[-1]
+        return out
+
     @property
     def start(self) -> np.ndarray:
         return self.points[0]
@@ -65,9 +82,13 @@ class PitchOutline:
     def pitch_angle(self) -> float:
         return 2.0 * np.pi / self.tooth_count
 
-    def polyline(self) -> np.ndarray:
-        """All points of the pitch without repeated joints (the last point excluded)."""
-        parts = [seg.points[:-1] for seg in self.segments]
+    def polyline(self, spline_points: int | None = None, arc_points: int | None = None) -> np.ndarray:
+        """All points of the pitch without repeated joints (the last point excluded).
+
+        With ``spline_points`` / ``arc_points`` each segment is resampled to that many points
+        (splines evenly in arc length along their points, arcs evenly in angle); ends are kept.
+        """
+        parts = [seg.resampled(spline_points if seg.kind != "arc" else arc_points)[:-1] for seg in self.segments]
         return np.concatenate(parts, axis=0)
 
     def ring_polygon(self) -> np.ndarray:

@@ -1,0 +1,173 @@
+"""The 2D meshing check over the WG cycle with manifold3d ``CrossSection`` booleans.
+
+At each WG angle φ:
+
+- ``overlap_area_mm2``: area of (deformed FS tooth ring with its bore) ∩ (CS ring), manifold3d;
+- ``min_clearance_mm``: the smallest Euclidean distance between the FS and CS outlines near the
+  engagement (0 where teeth touch), from a k-d tree on the densified CS outline;
+- ``backlash_arcsec``: how far the FS can turn either way, rigidly about the CS centre, before it
+  touches the CS: (counter-clockwise, clockwise) in arc-seconds of the output. Exact per tooth
+  from the angular gaps of :func:`hdcad.theory.meshing.tooth_margins`.
+
+Contact is proved, not assumed (after py_gearworks): at sampled angles the FS is nudged by the
+backlash plus ``nudge_arcsec`` each way, and the overlap must then be positive.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import manifold3d
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..theory.kinematics import PitchCurve
+from ..theory.meshing import (
+    cs_inner_outline,
+    deformed_bore,
+    deformed_fs_outline,
+    tooth_margins,
+    tooth_state_phis,
+)
+from ..theory.tooth import CsTooth, FsTooth
+
+ARCSEC = math.pi / (180.0 * 3600.0)
+
+
+@dataclass(frozen=True)
+class CheckSettings:
+    angles: int = 360
+    """WG angles over a full revolution."""
+    overlap_tolerance_mm2: float = 1e-6
+    """Overlap below this is numerical contact, not interference."""
+    max_backlash_arcsec: float = 60.0
+    """A WG angle with more play than this on either side counts as 'no contact'."""
+    nudge_arcsec: float = 2.0
+    nudge_angles: int = 12
+    """How many of the angles get the nudge test (evenly spread)."""
+    flank_points: int = 31
+    arc_points: int = 5
+    bore_depth: float | None = None
+    """Neutral line to FS bore [mm]; None = 1.5 × (neutral line to root) + 0.5·m."""
+
+
+def _cross_section(contours):
+    return manifold3d.CrossSection([np.ascontiguousarray(c, dtype=np.float64) for c in contours])
+
+
+class MeshingCheck2D:
+    """Holds the static CS ring and computes the per-angle quantities."""
+
+    def __init__(self, curve: PitchCurve, fs: FsTooth, cs: CsTooth, settings: CheckSettings = CheckSettings()):
+        self.curve, self.cs, self.settings = curve, cs, settings
+        # the check's own polygon resolution: chords of ≤ 0.03 mm on nearly straight flanks
+        # stay within about 0.05 µm of the curve
+        frame = fs.outline.polyline(settings.flank_points, settings.arc_points)
+        frame = np.vstack([frame, fs.outline.segments[-1].end]) - [0.0, 0.5 * curve.params.fs_pitch_diameter]
+        self.fs = dataclasses.replace(fs, tooth_frame=frame)
+        params = curve.params
+        inner = cs_inner_outline(cs)
+        r_out = cs.boundary_radius[-1] + 2.0 * params.module
+        ring_angle = np.linspace(0, 2 * math.pi, 720, endpoint=False)
+        outer = np.column_stack([-r_out * np.sin(ring_angle), r_out * np.cos(ring_angle)])
+        self.cs_section = _cross_section([outer, inner[::-1]])  # outer CCW, toothed hole CW
+        self.bore_depth = (
+            settings.bore_depth
+            if settings.bore_depth is not None
+            else 1.5 * max(fs.root_height, 0.0) + 0.5 * params.module
+        )
+        self._tree = cKDTree(_densify(np.vstack([inner, inner[:1]]), 0.002))
+        self.clearance_range = 0.25 * params.module
+        """Clearances larger than this are reported as None (nothing that close)."""
+        self._engage_radius = cs.boundary_radius[0] - self.clearance_range
+
+    def fs_section(self, phi: float, rotation: float = 0.0):
+        outer = deformed_fs_outline(self.curve, self.fs, phi, rotation)
+        bore = deformed_bore(self.curve, self.bore_depth, phi, rotation=rotation)
+        return _cross_section([outer, bore]), outer
+
+    def overlap_area(self, phi: float, rotation: float = 0.0) -> float:
+        section, _ = self.fs_section(phi, rotation)
+        return float((section ^ self.cs_section).area())
+
+    def min_clearance(self, outer: np.ndarray) -> float:
+        near = outer[np.hypot(outer[:, 0], outer[:, 1]) > self._engage_radius]
+        if near.size == 0:
+            return math.inf
+        dist, _ = self._tree.query(near, distance_upper_bound=self.clearance_range)
+        return float(dist.min())
+
+    def backlash(self, phis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        params = self.curve.params
+        states = tooth_state_phis(phis, params.fs_tooth_count, params.cs_tooth_count)
+        ccw, cw = tooth_margins(self.curve, self.fs, self.cs, states)
+        return ccw.min(axis=1), cw.min(axis=1)
+
+    def run(self) -> dict:
+        s = self.settings
+        phis = np.linspace(0.0, 2 * math.pi, s.angles, endpoint=False)
+        areas, clearances = np.empty(s.angles), np.empty(s.angles)
+        for j, phi in enumerate(phis):
+            section, outer = self.fs_section(phi)
+            areas[j] = (section ^ self.cs_section).area()
+            clearances[j] = self.min_clearance(outer)
+        ccw, cw = self.backlash(phis)
+        nudges = []
+        for j in np.linspace(0, s.angles - 1, min(s.nudge_angles, s.angles)).astype(int):
+            row = {"wg_angle_deg": math.degrees(phis[j])}
+            for name, play, sign in (("ccw", ccw[j], +1), ("cw", cw[j], -1)):
+                turn = sign * (max(play, 0.0) + s.nudge_arcsec * ARCSEC)
+                row[f"overlap_{name}_mm2"] = self.overlap_area(phis[j], turn) if math.isfinite(play) else 0.0
+            nudges.append(row)
+        return self._report(phis, areas, clearances, ccw, cw, nudges)
+
+    def _report(self, phis, areas, clearances, ccw, cw, nudges) -> dict:
+        s = self.settings
+        backlash = np.column_stack([ccw, cw]) / ARCSEC
+        max_area = float(areas.max())
+        reasons = []
+        if max_area > s.overlap_tolerance_mm2:
+            j = int(areas.argmax())
+            reasons.append(
+                f"the FS interferes with the CS: overlap {max_area:.4g} mm² at WG angle {math.degrees(phis[j]):.2f}°"
+            )
+        play = np.nan_to_num(backlash, posinf=1e12)
+        worst = float(play.max())
+        if worst > s.max_backlash_arcsec:
+            j = int(np.unravel_index(play.argmax(), play.shape)[0])
+            side = "counter-clockwise" if play[j, 0] >= play[j, 1] else "clockwise"
+            reasons.append(
+                f"the FS makes no contact {side} at WG angle {math.degrees(phis[j]):.2f}° "
+                f"(play {min(worst, 1e9):.1f} arcsec > {s.max_backlash_arcsec} arcsec)"
+            )
+        unproven = [n for n in nudges if min(n["overlap_ccw_mm2"], n["overlap_cw_mm2"]) <= 0.0]
+        if unproven and not reasons:
+            reasons.append(f"nudging the FS past its backlash made no overlap at {len(unproven)} angle(s)")
+        finite = lambda a: [None if not math.isfinite(x) else float(x) for x in a]  # noqa: E731
+        return {
+            "wg_angle_deg": [math.degrees(p) for p in phis],
+            "overlap_area_mm2": [float(a) for a in areas],
+            "min_clearance_mm": finite(clearances),
+            "backlash_arcsec": [finite(row) for row in backlash],
+            "nudge": nudges,
+            "summary": {
+                "angles": s.angles,
+                "max_overlap_area_mm2": max_area,
+                "min_clearance_mm": float(np.min(clearances)),
+                "max_backlash_arcsec": min(worst, 1e12),
+                "max_tip_height": self.fs.tip_height_limit,
+                "tip_height": self.fs.tip_height,
+                "passed": not reasons,
+                "reason": "; ".join(reasons) if reasons else None,
+            },
+        }
+
+
+def _densify(polyline: np.ndarray, spacing: float) -> np.ndarray:
+    seg = np.diff(polyline, axis=0)
+    n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / spacing).astype(int), 1)
+    t = np.concatenate([np.arange(k) / k for k in n])
+    start = np.repeat(polyline[:-1], n, axis=0)
+    return start + t[:, None] * np.repeat(seg, n, axis=0)

@@ -1,0 +1,106 @@
+"""The deformed FS at any wave-generator angle, and per-tooth meshing margins (pure numpy).
+
+Placement (paper assumptions b-d): every FS tooth is rigid and sits at its own pose (M, Ψ) on
+the deformed pitch curve. Tooth k (counter-clockwise from the studied tooth 0) is, relative to
+CS space k, in the state the studied tooth has at φ + 2πk/Zr (eq 5: one FS pitch of arc length
+is a WG turn of 2π/Zr relative to the CS), so
+
+    tooth k at φ = pose(θ(φ + 2πk/Zr)), turned by 2πk/Zr about the CS centre.
+
+This carries the whole FS turning by the reduction ratio against the CS as the WG turns.
+φ [rad] is the WG angle relative to the CS, clockwise positive (THEORY.md §3).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .kinematics import PitchCurve
+from .tooth import CsTooth, FsTooth, circumferential_margin, place_points, polar_angle
+
+
+def _rotate(x, y, angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return x * c - y * s, x * s + y * c
+
+
+def tooth_state_phis(phi, tooth_count_fs: int, tooth_count_cs: int) -> np.ndarray:
+    """φ + 2πk/Zr for each FS tooth k (shape (..., Zf))."""
+    k = np.arange(tooth_count_fs)
+    return np.add.outer(np.asarray(phi, dtype=float), 2.0 * math.pi * k / tooth_count_cs)
+
+
+def deformed_fs_outline(curve: PitchCurve, fs: FsTooth, phi: float, rotation: float = 0.0) -> np.ndarray:
+    """The FS tooth ring at WG angle φ in the CS frame, (N, 2), counter-clockwise.
+
+    ``rotation`` [rad] turns the whole FS rigidly about the CS centre (for backlash nudges).
+    """
+    zf, zr = fs.outline.tooth_count, curve.params.cs_tooth_count
+    phis = tooth_state_phis(phi, zf, zr)
+    pts = fs.tooth_frame[:-1]  # one pitch without its closing point
+    x, y = place_points(curve.pose(curve.theta_of_phi(phis)), pts[:, 0], pts[:, 1])
+    turn = (2.0 * math.pi * np.arange(zf) / zr)[:, None] + rotation
+    x, y = _rotate(x, y, turn)
+    return np.column_stack([x.ravel(), y.ravel()])
+
+
+def deformed_bore(curve: PitchCurve, depth: float, phi: float, samples: int = 1440, rotation: float = 0.0):
+    """The FS bore at WG angle φ: the neutral line offset inwards by ``depth`` along its normal.
+
+    Returned clockwise (a hole), in the CS frame. The bore is drawn in the WG frame, turned by −φ.
+    """
+    theta = np.linspace(0.0, 2.0 * math.pi, samples, endpoint=False)[::-1]
+    x, y = curve.point_wg(theta)
+    nx, ny = curve.normal_wg(theta)
+    bx, by = _rotate(x - depth * nx, y - depth * ny, -phi + rotation)
+    return np.column_stack([bx, by])
+
+
+def cs_inner_outline(cs: CsTooth) -> np.ndarray:
+    """The CS toothed inner boundary (N, 2), counter-clockwise (a hole in the CS ring)."""
+    return cs.outline.ring_polygon()
+
+
+def _studied_tooth(curve: PitchCurve, fs: FsTooth, state_phi):
+    """The studied tooth's outline placed at each state φ' (own-space frame), arrays (n, m)."""
+    pose = curve.pose(curve.theta_of_phi(np.asarray(state_phi, dtype=float).ravel()))
+    return place_points(pose, fs.tooth_frame[:, 0], fs.tooth_frame[:, 1])
+
+
+def tooth_margins(curve: PitchCurve, fs: FsTooth, cs: CsTooth, state_phi) -> tuple[np.ndarray, np.ndarray]:
+    """Angular gaps [rad] of the studied tooth to its CS space, at each state φ'.
+
+    Returns (ccw_gap, cw_gap): how far the tooth can turn counter-clockwise / clockwise about the
+    CS centre before a point of it reaches the space boundary (negative: already inside the CS).
+    Points inside the CS tip circle never touch by turning and are ignored (+inf).
+    """
+    state_phi = np.asarray(state_phi, dtype=float)
+    r_tip, r_root = cs.boundary_radius[0], cs.boundary_radius[-1]
+    flat = state_phi.ravel()
+    ccw_all = np.full(flat.shape, np.inf)
+    cw_all = np.full(flat.shape, np.inf)
+    # only states whose tooth reaches the CS tip circle can touch; only points high enough on
+    # the tooth can reach it (ρ ≤ r(θ) + |(u, v)|, a strict bound)
+    theta = curve.theta_of_phi(flat)
+    reach = np.hypot(fs.tooth_frame[:, 0], fs.tooth_frame[:, 1] + curve.radius(0.0)).max() - curve.radius(0.0)
+    engaged = curve.radius(theta) + reach >= r_tip
+    if not engaged.any():
+        return ccw_all.reshape(state_phi.shape), cw_all.reshape(state_phi.shape)
+    x, y = _studied_tooth(curve, fs, flat[engaged])
+    rho, ang = np.hypot(x, y), cs.wrap(polar_angle(x, y))
+    half = cs.half_angle_at(np.clip(rho, r_tip, r_root))
+    outside = rho < r_tip
+    beyond = rho > r_root
+    ccw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half - ang)).min(axis=1)
+    cw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half + ang)).min(axis=1)
+    return ccw_all.reshape(state_phi.shape), cw_all.reshape(state_phi.shape)
+
+
+def tooth_penetration(curve: PitchCurve, fs: FsTooth, cs: CsTooth, state_phi) -> np.ndarray:
+    """Deepest circumferential penetration [mm] (≥ 0) of the studied tooth into the CS, per state."""
+    state_phi = np.asarray(state_phi, dtype=float)
+    x, y = _studied_tooth(curve, fs, state_phi)
+    margin = circumferential_margin(cs, np.hypot(x, y), polar_angle(x, y))
+    return np.maximum(-margin.min(axis=1), 0.0).reshape(state_phi.shape)
