@@ -28,6 +28,13 @@ def _build_parser() -> argparse.ArgumentParser:
     profile.add_argument("--json", action="store_true", help="print the summary as JSON")
     profile.add_argument("--csv", metavar="PATH", help="write the FS flank points as CSV")
     profile.set_defaults(handler=_cmd_profile)
+
+    check = sub.add_parser("check", help="check the meshing over the WG cycle (2D; exit 1 if it fails)")
+    _add_spec_argument(check)
+    check.add_argument("--angles", type=int, default=None, help="WG angles over a full revolution (default 360)")
+    check.add_argument("--json", action="store_true", help="print the full report as JSON")
+    check.set_defaults(handler=_cmd_check)
+    _add_spec_commands(sub)
     return parser
 
 
@@ -39,10 +46,11 @@ def _write_atomic(path: Path, text: str) -> None:
 
 
 def _cmd_profile(args) -> int:
-    from .pipeline import solve_profile
+    from .pipeline import build_teeth, solve_profile
     from .report import flank_csv, format_summary
 
     result = solve_profile(args.spec)
+    build_teeth(result)  # adds the whole-tooth facts and warnings to the summary
     if args.csv:
         _write_atomic(Path(args.csv), flank_csv(result.flanks))
     if args.json:
@@ -50,6 +58,75 @@ def _cmd_profile(args) -> int:
     elif not args.csv:
         print(format_summary(result.summary))
     return 0
+
+
+def _add_spec_commands(sub) -> None:
+    """`schema`, `new` and `batch` (the spec and batch layer)."""
+    schema = sub.add_parser("schema", help="write the JSON Schema of the spec (for editor completion and checks)")
+    schema.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of stdout")
+    schema.set_defaults(handler=_cmd_schema)
+
+    new = sub.add_parser("new", help="print a starting spec for a cup-type drive of an industry size and ratio")
+    new.add_argument("--size", type=float, required=True, help="industry size: pitch diameter ≈ size × 2.54 mm")
+    new.add_argument("--ratio", type=int, required=True, help="reduction ratio (Zf = 2·ratio, tooth difference 2)")
+    new.add_argument("--module", type=float, default=None, help="module [mm] (default: from the pitch diameter)")
+    new.add_argument("--name", default=None, help="design name (default cup-<size>-<ratio>)")
+    new.set_defaults(handler=_cmd_new)
+
+    batch = sub.add_parser("batch", help="run a sweep of spec variants, in parallel or on a Dask cluster")
+    batch.add_argument("sweep", help="sweep YAML: a base spec and the keys to vary")
+    batch.add_argument("-o", "--output", metavar="DIR", default=None,
+                       help="output folder (default: ./batch-<sweep name>)")
+    batch.add_argument("-j", "--jobs", type=int, default=None, help="local worker processes (default: CPU count)")
+    batch.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                       help="submit to an existing Dask distributed scheduler (tcp://host:8786)")
+    batch.add_argument("--force", action="store_true", help="re-run variants even when their cached result is current")
+    batch.set_defaults(handler=_cmd_batch)
+
+
+def _cmd_schema(args) -> int:
+    from .spec.schema import schema_text
+
+    text = schema_text()
+    if args.output:
+        _write_atomic(Path(args.output), text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def _cmd_new(args) -> int:
+    from .spec.starting import new_spec_text
+
+    sys.stdout.write(new_spec_text(args.size, args.ratio, args.module, args.name))
+    return 0
+
+
+def _cmd_batch(args) -> int:
+    from .batch.runner import run_batch_cli
+
+    return run_batch_cli(args)
+
+
+def _cmd_check(args) -> int:
+    from .errors import SpecError
+    from .pipeline import build_teeth, check_2d, solve_profile
+
+    if args.angles is not None and not 1 <= args.angles <= 100000:
+        raise SpecError("must be between 1 and 100000", key="--angles", value=args.angles)
+    teeth = build_teeth(solve_profile(args.spec))
+    report = check_2d(teeth, args.angles)
+    summary = report["summary"]
+    if args.json:
+        print(json.dumps({"name": teeth.profile.spec.name, "check_2d": report}, indent=2))
+    else:
+        verdict = "PASSED" if summary["passed"] else "FAILED"
+        print(f"{teeth.profile.spec.name}: 2D meshing check over {summary['angles']} WG angles: {verdict}")
+        for key in ("max_overlap_area_mm2", "min_clearance_mm", "max_backlash_arcsec", "tip_height", "max_tip_height"):
+            print(f"  {key:24s} {summary[key]:.6g}")
+        if summary["reason"]:
+            print(f"  reason: {summary['reason']}")
+    return 0 if summary["passed"] else 1
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -42,6 +42,8 @@ class CheckSettings:
     """WG angles over a full revolution."""
     overlap_tolerance_mm2: float = 1e-6
     """Overlap below this is numerical contact, not interference."""
+    penetration_tolerance_mm: float = 1e-5
+    """Per-tooth penetration (exact, from the angular gaps) above this is interference."""
     max_backlash_arcsec: float = 60.0
     """A WG angle with more play than this on either side counts as 'no contact'."""
     nudge_arcsec: float = 2.0
@@ -102,8 +104,8 @@ class MeshingCheck2D:
     def backlash(self, phis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         params = self.curve.params
         states = tooth_state_phis(phis, params.fs_tooth_count, params.cs_tooth_count)
-        ccw, cw = tooth_margins(self.curve, self.fs, self.cs, states)
-        return ccw.min(axis=1), cw.min(axis=1)
+        ccw, cw, pen = tooth_margins(self.curve, self.fs, self.cs, states)
+        return ccw.min(axis=1), cw.min(axis=1), pen.max(axis=1)
 
     def run(self) -> dict:
         s = self.settings
@@ -113,7 +115,7 @@ class MeshingCheck2D:
             section, outer = self.fs_section(phi)
             areas[j] = (section ^ self.cs_section).area()
             clearances[j] = self.min_clearance(outer)
-        ccw, cw = self.backlash(phis)
+        ccw, cw, penetration = self.backlash(phis)
         nudges = []
         for j in np.linspace(0, s.angles - 1, min(s.nudge_angles, s.angles)).astype(int):
             row = {"wg_angle_deg": math.degrees(phis[j])}
@@ -121,9 +123,9 @@ class MeshingCheck2D:
                 turn = sign * (max(play, 0.0) + s.nudge_arcsec * ARCSEC)
                 row[f"overlap_{name}_mm2"] = self.overlap_area(phis[j], turn) if math.isfinite(play) else 0.0
             nudges.append(row)
-        return self._report(phis, areas, clearances, ccw, cw, nudges)
+        return self._report(phis, areas, clearances, ccw, cw, penetration, nudges)
 
-    def _report(self, phis, areas, clearances, ccw, cw, nudges) -> dict:
+    def _report(self, phis, areas, clearances, ccw, cw, penetration, nudges) -> dict:
         s = self.settings
         backlash = np.column_stack([ccw, cw]) / ARCSEC
         max_area = float(areas.max())
@@ -133,7 +135,14 @@ class MeshingCheck2D:
             reasons.append(
                 f"the FS interferes with the CS: overlap {max_area:.4g} mm² at WG angle {math.degrees(phis[j]):.2f}°"
             )
-        play = np.nan_to_num(backlash, posinf=1e12)
+        max_pen = float(penetration.max())
+        if max_pen > s.penetration_tolerance_mm and max_area <= s.overlap_tolerance_mm2:
+            j = int(penetration.argmax())
+            reasons.append(
+                f"the FS enters the CS by {max_pen * 1000:.3f} µm at WG angle {math.degrees(phis[j]):.2f}° "
+                "(an overlap too thin to show as area)"
+            )
+        play = np.nan_to_num(np.maximum(backlash, 0.0), posinf=1e12)
         worst = float(play.max())
         if worst > s.max_backlash_arcsec:
             j = int(np.unravel_index(play.argmax(), play.shape)[0])
@@ -151,10 +160,12 @@ class MeshingCheck2D:
             "overlap_area_mm2": [float(a) for a in areas],
             "min_clearance_mm": finite(clearances),
             "backlash_arcsec": [finite(row) for row in backlash],
+            "penetration_mm": [float(p) for p in penetration],
             "nudge": nudges,
             "summary": {
                 "angles": s.angles,
                 "max_overlap_area_mm2": max_area,
+                "max_penetration_mm": max_pen,
                 "min_clearance_mm": float(np.min(clearances)),
                 "max_backlash_arcsec": min(worst, 1e12),
                 "max_tip_height": self.fs.tip_height_limit,

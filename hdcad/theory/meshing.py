@@ -69,38 +69,33 @@ def _studied_tooth(curve: PitchCurve, fs: FsTooth, state_phi):
     return place_points(pose, fs.tooth_frame[:, 0], fs.tooth_frame[:, 1])
 
 
-def tooth_margins(curve: PitchCurve, fs: FsTooth, cs: CsTooth, state_phi) -> tuple[np.ndarray, np.ndarray]:
-    """Angular gaps [rad] of the studied tooth to its CS space, at each state φ'.
+def tooth_margins(curve: PitchCurve, fs: FsTooth, cs: CsTooth, state_phi):
+    """Angular gaps [rad] and penetration [mm] of the studied tooth against its CS space, per state φ'.
 
-    Returns (ccw_gap, cw_gap): how far the tooth can turn counter-clockwise / clockwise about the
-    CS centre before a point of it reaches the space boundary (negative: already inside the CS).
-    Points inside the CS tip circle never touch by turning and are ignored (+inf).
+    Returns (ccw_gap, cw_gap, penetration): how far the tooth can turn counter-clockwise /
+    clockwise about the CS centre before a point of it reaches the space boundary (negative:
+    already inside the CS), and the deepest circumferential or radial penetration into the CS
+    material (0 when clear). Points inside the CS tip circle never touch by turning (+inf gaps).
+    Only states whose tooth reaches the CS tip circle are evaluated (a strict radial bound).
     """
     state_phi = np.asarray(state_phi, dtype=float)
     r_tip, r_root = cs.boundary_radius[0], cs.boundary_radius[-1]
     flat = state_phi.ravel()
     ccw_all = np.full(flat.shape, np.inf)
     cw_all = np.full(flat.shape, np.inf)
-    # only states whose tooth reaches the CS tip circle can touch; only points high enough on
-    # the tooth can reach it (ρ ≤ r(θ) + |(u, v)|, a strict bound)
+    pen_all = np.zeros(flat.shape)
     theta = curve.theta_of_phi(flat)
-    reach = np.hypot(fs.tooth_frame[:, 0], fs.tooth_frame[:, 1] + curve.radius(0.0)).max() - curve.radius(0.0)
+    r0 = curve.radius(0.0)
+    reach = np.hypot(fs.tooth_frame[:, 0], fs.tooth_frame[:, 1] + r0).max() - r0
     engaged = curve.radius(theta) + reach >= r_tip
-    if not engaged.any():
-        return ccw_all.reshape(state_phi.shape), cw_all.reshape(state_phi.shape)
-    x, y = _studied_tooth(curve, fs, flat[engaged])
-    rho, ang = np.hypot(x, y), cs.wrap(polar_angle(x, y))
-    half = cs.half_angle_at(np.clip(rho, r_tip, r_root))
-    outside = rho < r_tip
-    beyond = rho > r_root
-    ccw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half - ang)).min(axis=1)
-    cw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half + ang)).min(axis=1)
-    return ccw_all.reshape(state_phi.shape), cw_all.reshape(state_phi.shape)
-
-
-def tooth_penetration(curve: PitchCurve, fs: FsTooth, cs: CsTooth, state_phi) -> np.ndarray:
-    """Deepest circumferential penetration [mm] (≥ 0) of the studied tooth into the CS, per state."""
-    state_phi = np.asarray(state_phi, dtype=float)
-    x, y = _studied_tooth(curve, fs, state_phi)
-    margin = circumferential_margin(cs, np.hypot(x, y), polar_angle(x, y))
-    return np.maximum(-margin.min(axis=1), 0.0).reshape(state_phi.shape)
+    if engaged.any():
+        x, y = _studied_tooth(curve, fs, flat[engaged])
+        rho, ang = np.hypot(x, y), cs.wrap(polar_angle(x, y))
+        half = cs.half_angle_at(np.clip(rho, r_tip, r_root))
+        outside, beyond = rho < r_tip, rho > r_root
+        ccw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half - ang)).min(axis=1)
+        cw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half + ang)).min(axis=1)
+        margin = circumferential_margin(cs, rho, ang)
+        pen_all[engaged] = np.maximum(-margin.min(axis=1), 0.0)
+    shape = state_phi.shape
+    return ccw_all.reshape(shape), cw_all.reshape(shape), pen_all.reshape(shape)

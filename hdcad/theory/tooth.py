@@ -248,11 +248,6 @@ def _dense_left_flank(params: ProfileParameters, curve: PitchCurve, space: CsToo
     return theta[keep], u[keep], v[keep], rc[keep], active
 
 
-def _tooth_points_at_height(u, v, h):
-    """Flank point where v = h (linear interpolation on the dense flank)."""
-    return np.interp(h, v, u)
-
-
 def tip_height_limit(params: ProfileParameters, root_height: float | None = None, samples: int = 721) -> float:
     """Largest FS tip height above the neutral line for which the tooth clears the CS over the cycle.
 
@@ -270,12 +265,18 @@ def tip_height_limit(params: ProfileParameters, root_height: float | None = None
 
     u, v = u[::8], v[::8]  # 500 points are plenty for the tip search; the 2D check is exact
 
+    # distance of each flank point from the FS centre (the tip is an arc about it)
+    dist = np.hypot(u, v + half_f)
+
     def penetrates(h):
-        sel = v <= h
-        uu = np.concatenate([u[sel], [_tooth_points_at_height(u, v, h)]])
-        vv = np.concatenate([v[sel], [h]])
+        r_tip = half_f + h
+        sel = dist <= r_tip
+        corner_u = np.interp(r_tip, dist, u)
+        corner_v = np.sqrt(r_tip * r_tip - corner_u * corner_u) - half_f
+        uu = np.concatenate([u[sel], [corner_u]])
+        vv = np.concatenate([v[sel], [corner_v]])
         # tip arc between the two flank ends
-        a_end = math.atan2(-uu[-1], half_f + h)
+        a_end = math.atan2(-uu[-1], vv[-1] + half_f)
         a = np.linspace(a_end, -a_end, 15)
         tip_u, tip_v = -(half_f + h) * np.sin(a), (half_f + h) * np.cos(a) - half_f
         pu = np.concatenate([uu, -uu, tip_u])
@@ -442,3 +443,48 @@ def fs_tooth(
 
 def ang_about(point, centre):
     return float(polar_angle(point[0] - centre[0], point[1] - centre[1]))
+
+
+def involute_fs_tooth(params: ProfileParameters, flank_points: int = 61) -> FsTooth:
+    """A plain involute FS tooth of standard proportions: the comparison the paper argues against.
+
+    Pitch circle = the FS neutral line (d_of), module d_of/Zf, pressure angle α0, tooth thickness
+    half the pitch, addendum 1.0 and dedendum 1.25 of that module. Below the base circle the
+    flank continues radially.
+    """
+    zf = params.fs_tooth_count
+    half_f = 0.5 * params.fs_pitch_diameter
+    m = params.fs_pitch_diameter / zf
+    alpha = params.pressure_angle
+    r_base = half_f * math.cos(alpha)
+    r_tip, r_root = half_f + m, half_f - 1.25 * m
+    r_lo = max(r_root, r_base * (1 + 1e-9))
+    rho = np.linspace(r_lo, r_tip, flank_points)
+    a_rho = np.arccos(np.clip(r_base / rho, -1, 1))
+    half = math.pi / (2 * zf) + (math.tan(alpha) - alpha) - (np.tan(a_rho) - a_rho)  # from the tooth axis
+    if half[-1] <= 0:
+        raise NoConjugateFlankError("the involute FS tooth is pointed below its tip circle", "module or pressure angle")
+    right_up = np.column_stack([rho * np.sin(half), rho * np.cos(half)])  # x > 0 side, root → tip
+    if r_root < r_lo:
+        foot = right_up[0] * (r_root / r_lo)
+        right_up = np.vstack([foot, right_up])
+    origin = np.zeros(2)
+    pitch = math.pi / zf
+    a_foot = float(polar_angle(*right_up[0]))  # < 0
+    root_right = _arc(origin, r_root, -pitch, a_foot)
+    root_right[-1] = right_up[0]
+    left_down = right_up[::-1] * np.array([-1.0, 1.0])
+    tip = _arc(origin, r_tip, float(polar_angle(*right_up[-1])), float(polar_angle(*left_down[0])))
+    tip[0], tip[-1] = right_up[-1], left_down[0]
+    root_left = _arc(origin, r_root, -a_foot, pitch)
+    root_left[0] = left_down[-1]
+    segments = (
+        Segment("root", "arc", root_right, origin, r_root),
+        Segment("right_flank", "spline", right_up),
+        Segment("tip", "arc", tip, origin, r_tip),
+        Segment("left_flank", "spline", left_down),
+        Segment("root", "arc", root_left, origin, r_root),
+    )
+    outline = PitchOutline(zf, False, segments, {"fs_tip_height": m, "fs_root_height": -1.25 * m, "profile": "involute"})
+    frame = np.vstack([outline.polyline(), segments[-1].end]) - [0.0, half_f]
+    return FsTooth(outline, frame, m, m, -1.25 * m, (r_base - half_f, m))
