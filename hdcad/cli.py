@@ -34,6 +34,12 @@ def _build_parser() -> argparse.ArgumentParser:
     check.add_argument("--angles", type=int, default=None, help="WG angles over a full revolution (default 360)")
     check.add_argument("--json", action="store_true", help="print the full report as JSON")
     check.set_defaults(handler=_cmd_check)
+
+    build = sub.add_parser("build", help="build the solids and write STEP, STL, 3MF and report.json")
+    _add_spec_argument(build)
+    build.add_argument("-o", "--output", default="outputs", help="output folder (default: outputs/)")
+    build.add_argument("--check", action="store_true", help="run the 2D meshing check first (exit 1 if it fails)")
+    build.set_defaults(handler=_cmd_build)
     _add_spec_commands(sub)
     return parser
 
@@ -127,6 +133,25 @@ def _cmd_check(args) -> int:
         if summary["reason"]:
             print(f"  reason: {summary['reason']}")
     return 0 if summary["passed"] else 1
+
+
+def _cmd_build(args) -> int:
+    from .pipeline import build_outputs, build_teeth, check_2d, solve_profile
+
+    output = Path(args.output)
+    if output.exists() and not output.is_dir():
+        from .errors import SpecError
+
+        raise SpecError("is a file, not a folder", key="--output", value=str(output))
+    teeth = build_teeth(solve_profile(args.spec))
+    check_report = check_2d(teeth) if args.check else None
+    report = build_outputs(teeth, output, check_report)
+    folder = output / teeth.profile.spec.name
+    print(f"{teeth.profile.spec.name}: wrote {len(report['files'])} files and report.json to {folder}")
+    if check_report is not None and not check_report["summary"]["passed"]:
+        print(f"  2D check FAILED: {check_report['summary']['reason']}", file=sys.stderr)
+        return 1
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -115,3 +115,73 @@ def check_2d(teeth: TeethResult, angles: int | None = None) -> dict:
     n = angles or getattr(check_spec, "angles", None) or CheckSettings.angles
     settings = CheckSettings(angles=int(n))
     return MeshingCheck2D(teeth.curve, teeth.fs, teeth.cs, settings).run()
+
+
+# ---- solids and files (issue "Solid models") ----
+
+
+def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None) -> dict:
+    """Build every solid of the drive and write STEP, STL, 3MF and report.json to out_root/<name>/.
+
+    Writing is atomic: the part files go to a temp folder that is renamed into place, and
+    report.json is written last through a temp file.
+
+    Raises:
+        KernelError: a kernel step failed (says what was being built and a hint).
+        SpecError: the part dimensions do not fit together.
+    """
+    import json
+    import platform
+    import time
+    from pathlib import Path
+
+    import build123d
+    import OCP
+
+    from . import __version__
+    from .cad.assembly import build_parts
+    from .cad.export import export_all
+    from .design.parts import default_drive_dimensions
+    from .fileio import write_text_atomic
+    from .spec import spec_hash
+
+    profile = teeth.profile
+    params = profile.params
+    facts = profile.summary["teeth"]
+    dims = default_drive_dimensions(
+        params.fs_pitch_diameter,
+        params.module,
+        facts["fs_root_diameter"],
+        2.0 * params.cs_root_radius,
+        teeth.curve,
+    )
+    build_info: dict = {}
+    t0 = time.perf_counter()
+    parts = build_parts(
+        teeth.fs.outline, teeth.cs.outline, teeth.curve, dims.cup, dims.ring, dims.bearing, dims.wave_generator,
+        report=build_info,
+    )
+    build_s = time.perf_counter() - t0
+    target = Path(out_root) / profile.spec.name
+    export_info: dict = {}
+    files = export_all(parts, target, report=export_info)
+    target.chmod(0o755)
+    report = {
+        "name": profile.spec.name,
+        "source": profile.source,
+        "spec_hash": spec_hash(profile.spec),
+        "versions": {
+            "hdcad": __version__,
+            "build123d": build123d.__version__,
+            "ocp": getattr(OCP, "__version__", "8.x"),
+            "python": platform.python_version(),
+        },
+        "design": profile.summary,
+        "dimensions": {k: getattr(dims, k).__dict__ for k in ("cup", "ring", "bearing", "wave_generator")},
+        "build": {"seconds_total": build_s, **build_info},
+        "export": export_info,
+        "files": sorted(files),
+        "checks": {"check_2d": check_report["summary"]} if check_report else {},
+    }
+    write_text_atomic(target / "report.json", json.dumps(report, indent=2, default=str))
+    return report

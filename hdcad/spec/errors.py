@@ -34,6 +34,8 @@ def from_validation_error(err: ValidationError, source: str, data: object = None
     if kind == "missing":
         return SpecError("required key is missing" + more, key=key, value=None, source=source)
     reason = first["msg"]
+    if kind == "value_error" and reason.startswith("Value error, "):
+        reason = reason[len("Value error, "):]
     reason = reason[0].lower() + reason[1:] if reason else "invalid value"
     return SpecError(reason + more, key=key, value=first.get("input"), source=source)
 
@@ -53,5 +55,6 @@ def _suggestion(loc: tuple, data: object) -> str:
         model = annotation
     close = difflib.get_close_matches(str(loc[-1]), list(model.model_fields), n=1, cutoff=0.6)
     allowed = ", ".join(model.model_fields)
-    hint = f"; did you mean '{close[0]}'?" if close else ""
-    return f"{hint} Allowed keys here: {allowed}"
+    if close:
+        return f"; did you mean '{close[0]}'? Allowed keys here: {allowed}"
+    return f"; allowed keys here: {allowed}"

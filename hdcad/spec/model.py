@@ -9,11 +9,12 @@ turns a spec into the theory's frozen :class:`~hdcad.theory.parameters.ProfilePa
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Literal, Optional
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..theory.parameters import ArcLengthModel, ProfileParameters
+from .sections import CheckSpec, CsBodySpec, CupSpec, MeshSpec, OutputsSpec, WaveGeneratorSpec
 
 
 class _Section(BaseModel):
@@ -32,12 +33,29 @@ class CircularSplineSpec(_Section):
         default=1.6, gt=0.2, le=3.0, description="CS tooth height (tip to root) in modules"
     )
     tip_diameter: float = Field(gt=0.0, le=5000.0, description="CS tip (inner) diameter [mm]")
+    body: CsBodySpec = CsBodySpec()
 
 
 class FlexsplineSpec(_Section):
     """The flexspline (FS): external teeth on a thin cup."""
 
     tooth_count: int = Field(ge=20, le=2000, description="Zf, number of FS teeth")
+    tooth_profile: Literal["conjugate", "involute"] = Field(
+        default="conjugate",
+        description="'conjugate': the flank conjugate to the CS involute (the paper's method); "
+        "'involute': a plain involute FS tooth, for comparison",
+    )
+    tip_height: Optional[float] = Field(
+        default=None, gt=0.0, le=50.0,
+        description="FS tooth tip above the neutral line [mm]; None = computed from the contact and the CS root",
+    )
+    tip_margin: float = Field(
+        default=0.02, ge=0.0, le=5.0, description="radial gap kept between the FS tip and the CS root [mm]"
+    )
+    root_fillet_radius: Optional[float] = Field(
+        default=None, ge=0.0, le=50.0, description="FS tooth root fillet [mm]; None = chosen by the tooth generator"
+    )
+    cup: CupSpec = CupSpec()
 
 
 class DeformationSpec(_Section):
@@ -68,6 +86,10 @@ class DriveSpec(_Section):
     flexspline: FlexsplineSpec
     deformation: DeformationSpec
     solver: SolverSpec = SolverSpec()
+    wave_generator: WaveGeneratorSpec = WaveGeneratorSpec()
+    mesh: MeshSpec = MeshSpec()
+    check: CheckSpec = CheckSpec()
+    outputs: OutputsSpec = OutputsSpec()
 
     @model_validator(mode="after")
     def _cross_checks(self) -> "DriveSpec":
@@ -114,7 +136,21 @@ class DriveSpec(_Section):
                 f"λ·i must exceed 1 so that the FS is stretched along the major axis "
                 f"(λ > Zf/Zr = {zf / zr:.6f})",
             )
+        from .crosscheck import check_parts, check_tooth
+
+        check_tooth(self)
+        check_parts(self)
         return self
+
+    def part_overrides(self) -> dict[str, dict]:
+        """The part dimensions the user set, as ``**overrides`` for the ``default_for`` rules of
+        :mod:`hdcad.design.parts` (keys: cup, ring, bearing, wave_generator)."""
+        return {
+            "cup": self.flexspline.cup.given(),
+            "ring": self.circular_spline.body.given(),
+            "bearing": self.wave_generator.bearing.given(),
+            "wave_generator": self.wave_generator.cam_overrides(),
+        }
 
     def profile_parameters(self) -> ProfileParameters:
         """The frozen, radian-based inputs of the theory."""

@@ -1,0 +1,165 @@
+"""The optional sections of a spec: part dimensions, meshing, checks and outputs.
+
+Every key is optional. ``None`` (or leaving the key out) means "derive it": the part dimensions
+come from the rules of :mod:`hdcad.design.parts` (they scale with the FS pitch diameter d_of and
+the module m), the mesh and check settings from the module. Lengths are millimetres, angles
+degrees (keys end in ``_deg``); counts are whole numbers.
+
+The part sections mirror the fields of :class:`~hdcad.design.parts.CupDimensions`,
+:class:`~hdcad.design.parts.CsRingDimensions`, :class:`~hdcad.design.parts.BearingDimensions`
+and :class:`~hdcad.design.parts.WaveGeneratorDimensions`; :meth:`_Section.given` returns only the
+keys the user set, ready to pass as ``**overrides`` to their ``default_for`` rules.
+"""
+
+from __future__ import annotations
+
+from typing import Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+_MAX_LENGTH = 5000.0  # mm: nothing in a harmonic drive is 5 m long
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, validate_default=True)
+
+    def given(self) -> dict:
+        """The keys the user set (not None), without nested sections."""
+        return {
+            name: value
+            for name, value in self
+            if value is not None and not isinstance(value, BaseModel)
+        }
+
+
+def _length(description: str, *, zero_ok: bool = False):
+    bound = {"ge": 0.0} if zero_ok else {"gt": 0.0}
+    return Field(default=None, le=_MAX_LENGTH, description=f"{description} [mm]; None = derived", **bound)
+
+
+def _count(description: str, minimum: int = 0):
+    return Field(default=None, ge=minimum, le=360, description=f"{description} [-]; None = derived")
+
+
+class CupSpec(_Section):
+    """The flexspline cup (undeformed). None = the rule of CupDimensions.default_for.
+
+    Frame: axis Z, closed end (diaphragm) at z = 0, toothed rim at the open end.
+    """
+
+    face_width: Optional[float] = _length("axial width of the toothed rim (rule 0.15·d_of)")
+    rim_thickness: Optional[float] = _length(
+        "rim under the tooth root (rule: the bearing seat; at least max(0.5·m, 0.006·d_of))"
+    )
+    wall_thickness: Optional[float] = _length("cup wall (rule 0.7·rim, never thicker than the rim)")
+    cup_length: Optional[float] = _length("closed end to open end (rule 0.8·d_of)")
+    diaphragm_thickness: Optional[float] = _length("bottom of the cup (rule max(wall, 0.016·d_of))")
+    hub_diameter: Optional[float] = _length("output hub (rule 0.4·d_of)")
+    hub_thickness: Optional[float] = _length("output hub (rule 0.08·d_of)")
+    bore_diameter: Optional[float] = _length("hub bore (rule 0.16·d_of)")
+    bolt_circle_diameter: Optional[float] = _length("hub bolt circle (rule: midway hub bore / hub rim)")
+    bolt_count: Optional[int] = _count("hub bolts (rule 8, or 6 below d_of 40 mm)")
+    bolt_hole_diameter: Optional[float] = _length("hub bolt clearance hole (rule: ISO 273 medium)")
+    fillet_radius: Optional[float] = _length("inside fillet wall → diaphragm (rule 0.025·d_of)")
+
+
+class CsBodySpec(_Section):
+    """The circular-spline ring body. None = the rule of CsRingDimensions.default_for."""
+
+    outer_diameter: Optional[float] = _length("outside of the ring (rule root + 2·max(0.12·d_of, 10·m))")
+    face_width: Optional[float] = _length("axial width (rule: the FS face width)")
+    bolt_circle_diameter: Optional[float] = _length("axial bolt holes (rule: the middle of the body)")
+    bolt_count: Optional[int] = _count("axial bolts (rule 12, or 8 below d_of 40 mm)")
+    bolt_hole_diameter: Optional[float] = _length("bolt clearance hole (rule: ISO 273 medium)")
+    chamfer: Optional[float] = _length("outer edge chamfer, 0 = none (rule max(0.2, 0.01·d_of))", zero_ok=True)
+
+
+class BearingSpec(_Section):
+    """The flexible thin-section ball bearing of the wave generator.
+
+    ``designation`` picks a nominal size from :data:`hdcad.design.parts.BEARING_TABLE` (3E804 …
+    3E824); the other keys override it. With neither, the bearing is chosen to fit the FS bore.
+    """
+
+    designation: Optional[str] = Field(default=None, max_length=64, description="table size, e.g. '3E809'")
+    bore_diameter: Optional[float] = _length("inner race bore d")
+    outer_diameter: Optional[float] = _length("outer race outside D (must fit the FS bore)")
+    width: Optional[float] = _length("width B")
+    ball_diameter: Optional[float] = _length("ball diameter")
+    ball_count: Optional[int] = _count("number of balls", minimum=3)
+    groove_depth: Optional[float] = _length("race groove depth (rule 0.15·ball)", zero_ok=True)
+    cage: Optional[bool] = Field(default=None, description="model a cage (default true)")
+    cage_thickness: Optional[float] = _length("radial cage thickness (rule 0.6 of the race gap)")
+
+
+class WaveGeneratorSpec(_Section):
+    """The wave-generator cam (plug) and its bearing. None = WaveGeneratorDimensions.default_for."""
+
+    cam_width: Optional[float] = _length("axial cam width (rule: the bearing width)")
+    shaft_bore_diameter: Optional[float] = _length("input shaft bore (rule floor(min(0.3·d_of, 0.6·bearing bore)))")
+    bore_type: Literal["keyway", "flat", "round"] = Field(
+        default="keyway", description="shaft fixing: DIN 6885 keyway, D-flat or plain round"
+    )
+    key_width: Optional[float] = _length("keyway width (rule DIN 6885)")
+    key_depth: Optional[float] = _length("keyway groove depth t2, or D-flat depth (rule DIN 6885 / 0.1·bore)")
+    bearing: BearingSpec = BearingSpec()
+
+    def cam_overrides(self) -> dict:
+        """Overrides for WaveGeneratorDimensions.default_for (bore_type goes as its own argument)."""
+        given = self.given()
+        given.pop("bore_type", None)
+        return given
+
+
+class MeshSpec(_Section):
+    """Tessellation of the solids for STL / 3MF and the mesh checks."""
+
+    stl_deflection: Optional[float] = Field(
+        default=None, gt=0.0, le=10.0,
+        description="largest chord error of the mesh [mm, absolute]; None = module/20",
+    )
+    angular_deflection_deg: float = Field(
+        default=5.0, gt=0.0, le=45.0, description="largest angle between neighbouring facets [deg]"
+    )
+
+    def deflection_for(self, module: float) -> float:
+        """The chord error in mm (the derived default when not set)."""
+        return self.stl_deflection if self.stl_deflection is not None else module / 20.0
+
+
+class CheckSpec(_Section):
+    """Settings of the interference and clearance checks."""
+
+    angles: int = Field(default=360, ge=4, le=36000, description="WG positions of the 2D check over one turn")
+    angles_3d: int = Field(default=36, ge=1, le=3600, description="WG positions of the 3D (mesh) check")
+    design_section: Literal["open_end", "middle", "inner_end"] = Field(
+        default="open_end",
+        description="axial section of the FS rim where the profile is designed (the cup cones "
+        "along its axis, so the deformation is largest at the open end)",
+    )
+    clearance_min: Optional[float] = Field(
+        default=None, ge=0.0, le=10.0,
+        description="smallest allowed gap between non-contacting teeth [mm]; None = module/100",
+    )
+
+    def clearance_for(self, module: float) -> float:
+        return self.clearance_min if self.clearance_min is not None else module / 100.0
+
+
+OutputFormat = Literal["step", "stl", "3mf"]
+
+
+class OutputsSpec(_Section):
+    """Which files ``hdcad build`` writes."""
+
+    formats: tuple[OutputFormat, ...] = Field(
+        default=("step", "stl"), min_length=1, max_length=3, description="any of 'step', 'stl', '3mf'"
+    )
+
+    @field_validator("formats")
+    @classmethod
+    def _unique(cls, formats: tuple) -> tuple:
+        repeated = sorted({f for f in formats if formats.count(f) > 1})
+        if repeated:
+            raise ValueError(f"lists {', '.join(repeated)} more than once; name each format once")
+        return formats

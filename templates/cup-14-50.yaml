@@ -1,0 +1,31 @@
+# Cup-type harmonic drive, size 14, ratio 50: a starting spec for hdcad in the
+# proportions of the paper's 1:80 design (see hdcad/spec/starting.py). Lengths in mm, angles in deg.
+# This is NOT a manufacturer's data: check strength, bearing and tolerances before you build it.
+name: cup-14-50
+description: 'cup-type drive, size 14 (pitch diameter ~35.5 mm), ratio 50: paper proportions (h_r 2.6
+  m, x_r 1.0, CS tip m(Zr+2x_r)-4m, lambda 1+2.43/Zr)'
+module: 0.355
+pressure_angle_deg: 20.0
+circular_spline:
+  tooth_count: 102
+  profile_shift: 1.0
+  eccentric_distance: 0.923
+  tooth_height_in_modules: 1.6
+  tip_diameter: 35.5
+flexspline:
+  tooth_count: 100
+  tooth_profile: conjugate
+  tip_margin: 0.02
+deformation:
+  deviation_coefficient: 1.0238
+solver:
+  arc_length: paper
+  flank_points: 101
+check:
+  angles: 360
+  angles_3d: 36
+  design_section: open_end
+outputs:
+  formats:
+  - step
+  - stl

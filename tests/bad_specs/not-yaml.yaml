@@ -1,0 +1,2 @@
+name: [unclosed
+module: 0.4

@@ -1,0 +1,4 @@
+name: s
+base: no-such-spec.yaml
+parameters:
+  deformation.deviation_coefficient: [1.01, 1.02]

@@ -1,0 +1,316 @@
+"""build123d solids, their files and meshes (hdcad.cad). Every part is built once per module."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.cad
+
+bd = pytest.importorskip("build123d")
+
+from OCP.BRep import BRep_Tool  # noqa: E402
+from OCP.BRepAlgoAPI import BRepAlgoAPI_Section  # noqa: E402
+from OCP.GeomAbs import GeomAbs_BSplineCurve, GeomAbs_Circle  # noqa: E402
+from OCP.BRepAdaptor import BRepAdaptor_Curve  # noqa: E402
+from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve  # noqa: E402
+from OCP.gp import gp_Dir, gp_Pln, gp_Pnt  # noqa: E402
+from OCP.TopAbs import TopAbs_EDGE  # noqa: E402
+from OCP.TopExp import TopExp_Explorer  # noqa: E402
+from OCP.TopoDS import TopoDS  # noqa: E402
+
+from hdcad.cad import PRINTABLE_PARTS, build_parts, export_all, mesh_volume, tessellate  # noqa: E402
+from hdcad.cad.rings import FIT_CHECK_FACTOR, FIT_TOLERANCE, fit_bspline, toothed_ring  # noqa: E402
+from hdcad.design.parts import default_drive_dimensions  # noqa: E402
+from hdcad.errors import KernelError  # noqa: E402
+from hdcad.mesh.files import read_3mf  # noqa: E402
+from hdcad.theory.kinematics import PitchCurve  # noqa: E402
+from hdcad.theory.outline import PitchOutline, Segment  # noqa: E402
+
+SECTION_TOLERANCE = FIT_CHECK_FACTOR * FIT_TOLERANCE + 1e-6
+"""A section flank must lie within the fit tolerance (+ 1 nm of kernel noise) of the outline points."""
+
+
+# ---- outlines: the solver's if available, else a synthetic involute pair (same contract) ----
+def _synthetic_outline(z, r_tip, r_root, internal, thickness=0.5, alpha=math.radians(20.0), n=61):
+    rp, half_pitch = 0.5 * (r_tip + r_root), math.pi / z
+    rb = rp * math.cos(alpha)
+
+    def inv(a):
+        return np.tan(a) - a
+
+    def half(r):  # half angle of the tooth (external) or the space (internal)
+        return thickness * math.pi / z + inv(alpha) - inv(np.arccos(rb / r))
+
+    def polar(r, g):
+        return np.stack([-r * np.sin(g), r * np.cos(g)], axis=-1)
+
+    def arc(role, r, g0, g1):
+        g = np.linspace(g0, g1, 5)
+        return Segment(role, "arc", polar(np.full(5, r), g), centre=np.zeros(2), radius=float(r))
+
+    r_in, r_out = (r_tip, r_root) if internal else (r_root, r_tip)
+    r = np.linspace(r_in, r_out, n)
+    inner, outer = ("tip", "root") if internal else ("root", "tip")
+    segs = (
+        arc(inner, r_in, -half_pitch, -half(r_in)),
+        Segment("right_flank", "spline", polar(r, -half(r))),
+        arc(outer, r_out, -half(r_out), half(r_out)),
+        Segment("left_flank", "spline", polar(r[::-1], half(r[::-1]))),
+        arc(inner, r_in, half(r_in), half_pitch),
+    )
+    return PitchOutline(tooth_count=z, internal=internal, segments=segs)
+
+
+@pytest.fixture(scope="module")
+def design():
+    from hdcad.spec import load_spec
+
+    params = load_spec(None)[0].profile_parameters()
+    try:
+        from hdcad.theory.tooth import cs_pitch_outline, fs_tooth
+
+        fs, cs = fs_tooth(params).outline, cs_pitch_outline(params)
+    except ImportError:  # the solver's outlines are not there yet
+        fs = _synthetic_outline(160, 31.9, 30.6, internal=False, thickness=0.55)
+        cs = _synthetic_outline(162, 32.0, 32.64, internal=True)
+    curve = PitchCurve(params)
+    r_fs = float(np.hypot(*fs.polyline().T).min())
+    r_cs = float(np.hypot(*cs.polyline().T).max())
+    dims = default_drive_dimensions(params.fs_pitch_diameter, params.module, 2 * r_fs, 2 * r_cs, curve=curve)
+    return {"fs": fs, "cs": cs, "curve": curve, "dims": dims}
+
+
+@pytest.fixture(scope="module")
+def built(design):
+    d = design["dims"]
+    report = {}
+    parts = build_parts(design["fs"], design["cs"], design["curve"], d.cup, d.ring, d.bearing, d.wave_generator,
+                        report=report)  # check=True: BRepCheck of every part inside
+    return parts, report
+
+
+@pytest.fixture(scope="module")
+def exported(built, tmp_path_factory):
+    parts, _ = built
+    out = tmp_path_factory.mktemp("cad") / "drive"
+    report = {}
+    files = export_all(parts, out, report=report)
+    return out, files, report
+
+
+# ---- solids ----
+def test_every_part_is_a_valid_solid(built, design):
+    parts, report = built
+    assert set(parts) == {"flexspline", "circular_spline", "wave_generator_cam", "bearing_outer_race",
+                          "bearing_inner_race", "bearing_balls", "bearing_cage"}
+    for name, shape in parts.items():
+        assert shape.is_valid, name
+        assert shape.volume > 0.0, name
+    assert len(parts["flexspline"].solids()) == 1
+    assert len(parts["bearing_balls"].solids()) == design["dims"].bearing.ball_count
+    assert report["max_fit_error_mm"] <= FIT_CHECK_FACTOR * FIT_TOLERANCE
+
+
+def test_flexspline_volume_is_cup_plus_band(built, design):
+    """The glued fuse loses or adds nothing: FS = revolved cup body + toothed band."""
+    from hdcad.cad.flexspline import cup_body
+
+    cup = design["dims"].cup
+    band = toothed_ring(design["fs"], cup.face_width, 0.5 * cup.inner_diameter, cup.cup_length - cup.face_width)
+    expected = cup_body(cup).volume + band.volume
+    assert parts_volume(built, "flexspline") == pytest.approx(expected, rel=1e-9)
+
+
+def parts_volume(built, name):
+    return built[0][name].volume
+
+
+def _section_edges(shape, z):
+    section = BRepAlgoAPI_Section(shape.wrapped, gp_Pln(gp_Pnt(0, 0, z), gp_Dir(0, 0, 1)))
+    section.Build()
+    assert section.IsDone()
+    edges, explorer = [], TopExp_Explorer(section.Shape(), TopAbs_EDGE)
+    while explorer.More():
+        edges.append(TopoDS.Edge(explorer.Current()))
+        explorer.Next()
+    return edges
+
+
+def _check_toothed_section(shape, outline, z, r_limits):
+    """Exactly z teeth in the section, and every flank point of sampled teeth on a section flank.
+
+    The teeth checked point by point are every (z // 10)-th and the last one: all of them are
+    location copies of the same fitted edges, so a subset shows the placement is right."""
+    edges = _section_edges(shape, z)
+    splines, tip_like = [], 0
+    for e in edges:
+        adaptor = BRepAdaptor_Curve(e)
+        mid = adaptor.Value(0.5 * (adaptor.FirstParameter() + adaptor.LastParameter()))
+        if not r_limits[0] <= math.hypot(mid.X(), mid.Y()) <= r_limits[1]:
+            continue  # bore / outer circle / bolt holes
+        if adaptor.GetType() == GeomAbs_BSplineCurve:
+            splines.append((e, mid))
+        elif adaptor.GetType() == GeomAbs_Circle:
+            tip_like += 1
+    z_count = outline.tooth_count
+    flank_roles = [s for s in outline.segments if s.kind == "spline"]
+    assert len(splines) == len(flank_roles) * z_count  # e.g. 2 flanks × 160 teeth
+    # every data point of every rotated flank lies on its section edge within the fit tolerance
+    mids = np.array([[m.X(), m.Y()] for _, m in splines])
+    curves = []
+    for e, _ in splines:
+        first, last = BRep_Tool.Range_s(e)
+        curve = BRep_Tool.Curve_s(e, first, last)
+        curves.append((curve, first, last))
+    worst = 0.0
+    pitch = outline.pitch_angle
+    for seg in flank_roles:
+        for k in sorted(set(range(0, z_count, max(1, z_count // 10))) | {z_count - 1}):
+            c, s = math.cos(k * pitch), math.sin(k * pitch)
+            pts = seg.points @ np.array([[c, s], [-s, c]])
+            centre = pts.mean(axis=0)
+            idx = int(np.argmin(np.hypot(*(mids - centre).T)))
+            curve, first, last = curves[idx]
+            for x, y in pts:
+                proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(x, y, z), curve, first, last)
+                dist = proj.LowerDistance() if proj.NbPoints() else min(
+                    curve.Value(first).Distance(gp_Pnt(x, y, z)), curve.Value(last).Distance(gp_Pnt(x, y, z)))
+                worst = max(worst, dist)
+    assert worst <= SECTION_TOLERANCE, f"section flank deviates {worst * 1e3:.4f} µm"
+    return len(splines), tip_like, worst
+
+
+def test_flexspline_section_has_zf_teeth_on_the_outline(built, design):
+    cup = design["dims"].cup
+    fs = design["fs"]
+    r = np.hypot(*fs.polyline().T)
+    n_splines, _, worst = _check_toothed_section(built[0]["flexspline"], fs, cup.cup_length - 0.5 * cup.face_width,
+                                                 (r.min() - 1e-6, r.max() + 1e-6))
+    assert n_splines == 2 * 160
+    assert worst < 1e-3
+
+
+def test_circular_spline_section_has_zr_teeth_on_the_outline(built, design):
+    cup = design["dims"].cup
+    cs = design["cs"]
+    r = np.hypot(*cs.polyline().T)
+    n_splines, _, _ = _check_toothed_section(built[0]["circular_spline"], cs, cup.cup_length - 0.5 * cup.face_width,
+                                             (r.min() - 1e-6, r.max() + 1e-6))
+    assert n_splines == 2 * 162
+
+
+def test_cs_teeth_by_polar_sampling(built, design):
+    """Count teeth independently of edge types: radius of the section's inner boundary vs angle."""
+    cup, cs = design["dims"].cup, design["cs"]
+    V, F = tessellate(built[0]["circular_spline"], 0.002, 0.1)
+    import trimesh
+
+    mesh = trimesh.Trimesh(V, F, process=False)
+    path = mesh.section(plane_origin=(0, 0, cup.cup_length - 0.5 * cup.face_width), plane_normal=(0, 0, 1))
+    pts = np.asarray(path.vertices)[:, :2]
+    r = np.hypot(*pts.T)
+    r_tip, r_root = np.hypot(*cs.polyline().T).min(), np.hypot(*cs.polyline().T).max()
+    pts = pts[r < r_root + 0.01]
+    ang = np.arctan2(pts[:, 1], pts[:, 0])
+    order = np.argsort(ang)
+    deep = (np.hypot(*pts[order].T) > 0.5 * (r_tip + r_root)).astype(int)
+    transitions = np.count_nonzero(np.diff(np.concatenate([deep, deep[:1]])) == 1)
+    assert transitions == 162
+
+
+# ---- files ----
+def test_step_files_read_back_valid_with_the_same_volume(built, exported):
+    parts, _ = built
+    _, files, _ = exported
+    for name, shape in parts.items():
+        back = bd.import_step(files[f"{name}.step"])
+        assert back.is_valid, name
+        assert back.volume == pytest.approx(shape.volume, rel=1e-6), name
+
+
+def test_assembly_step_has_named_coloured_parts(built, exported):
+    parts, _ = built
+    _, files, _ = exported
+    back = bd.import_step(files["assembly.step"])
+    labels = {child.label: child for child in back.children}
+    assert set(labels) == set(parts)
+    for name, child in labels.items():
+        assert child.color is not None
+        assert tuple(round(c, 2) for c in tuple(child.color)[:3]) == tuple(round(c, 2) for c in tuple(parts[name].color)[:3])
+        assert child.volume == pytest.approx(parts[name].volume, rel=1e-6)
+
+
+def test_stl_files_are_watertight_with_the_solid_volume(built, exported):
+    import trimesh
+
+    parts, _ = built
+    _, files, report = exported
+    for name, shape in parts.items():
+        mesh = trimesh.load(files[f"{name}.stl"], file_type="stl")
+        assert mesh.is_watertight, name
+        assert mesh.is_winding_consistent, name
+        assert mesh.volume == pytest.approx(shape.volume, rel=1e-3), name
+        assert report["meshes"][name]["triangles"] == len(mesh.faces)
+
+
+def test_tessellation_is_closed_before_any_repair(built):
+    import trimesh
+
+    V, F = tessellate(built[0]["flexspline"], 0.005, 0.2)
+    mesh = trimesh.Trimesh(V, F, process=False)  # no merging by trimesh
+    assert mesh.is_watertight and mesh.is_winding_consistent
+    assert mesh_volume(V, F) == pytest.approx(built[0]["flexspline"].volume, rel=1e-3)
+
+
+def test_3mf_reads_back(built, exported):
+    parts, _ = built
+    _, files, _ = exported
+    meshes = read_3mf(files["printable.3mf"])
+    assert set(meshes) == set(PRINTABLE_PARTS)
+    for name, mesh in meshes.items():
+        assert mesh.is_watertight, name
+        assert mesh.volume == pytest.approx(parts[name].volume, rel=1e-3), name
+
+
+def test_failed_export_leaves_no_partial_files(built, tmp_path, monkeypatch):
+    import hdcad.cad.export as export
+
+    parts = {"wave_generator_cam": built[0]["wave_generator_cam"]}
+    target = tmp_path / "out"
+
+    def boom(*args, **kwargs):
+        raise KernelError("writing the 3MF", "test", "injected")
+
+    monkeypatch.setattr(export, "write_3mf", boom)
+    with pytest.raises(KernelError):
+        export.export_all(parts, target)
+    assert not target.exists()
+    assert list(tmp_path.iterdir()) == []  # no temp dir left behind
+    target.mkdir()
+    (target / "keep.txt").write_text("old")
+    with pytest.raises(KernelError):
+        export.export_all(parts, target)
+    assert sorted(p.name for p in target.iterdir()) == ["keep.txt"]
+
+
+# ---- kernel errors ----
+def test_kinked_points_fail_the_fit_check():
+    t = np.linspace(0.0, 1.0, 201)
+    pts = np.stack([t, 0.02 * (-1.0) ** np.arange(t.size)], axis=-1)  # 20 µm zig-zag
+    with pytest.raises(KernelError, match="noisy or kinked"):
+        fit_bspline(pts, 1e-4, "zig-zag")
+
+
+def test_outline_with_a_gap_is_a_kernel_error():
+    good = _synthetic_outline(40, 10.4, 9.5, internal=False, thickness=0.55)
+    flank = good.segments[1]
+    points = flank.points.copy()
+    points[-1] = points[-1] * 1.001  # the flank no longer ends where the tip arc starts
+    segments = list(good.segments)
+    segments[1] = Segment(flank.role, "spline", points)
+    bad = PitchOutline(tooth_count=40, internal=False, segments=tuple(segments))
+    with pytest.raises(KernelError, match="chaining tooth 0"):
+        toothed_ring(bad, 2.0, 9.0)
