@@ -35,6 +35,12 @@ def _build_parser() -> argparse.ArgumentParser:
     check.add_argument("--json", action="store_true", help="print the full report as JSON")
     check.set_defaults(handler=_cmd_check)
 
+    plot = sub.add_parser("plot", help="write the paper's figures and the check curves as PNG and SVG")
+    _add_spec_argument(plot)
+    plot.add_argument("-o", "--output", default="outputs/figures", help="folder for the figures")
+    plot.add_argument("--angles", type=int, default=360, help="WG angles of the 2D check curves")
+    plot.set_defaults(handler=_cmd_plot)
+
     build = sub.add_parser("build", help="build the solids and write STEP, STL, 3MF and report.json")
     _add_spec_argument(build)
     build.add_argument("-o", "--output", default="outputs", help="output folder (default: outputs/)")
@@ -133,6 +139,29 @@ def _cmd_check(args) -> int:
         if summary["reason"]:
             print(f"  reason: {summary['reason']}")
     return 0 if summary["passed"] else 1
+
+
+def _cmd_plot(args) -> int:
+    import shutil
+    import tempfile
+
+    from .errors import SpecError
+    from .pipeline import build_teeth, check_2d, solve_profile
+
+    output = Path(args.output)
+    if output.exists() and not output.is_dir():
+        raise SpecError("is a file, not a folder", key="--output", value=str(output))
+    teeth = build_teeth(solve_profile(args.spec))
+    report = check_2d(teeth, args.angles)
+    from .plot.figures import write_figures
+
+    output.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=output, prefix=".figures-") as tmp:
+        written = write_figures(tmp, teeth.profile.params, teeth.fs, teeth.cs, report)
+        for path in written:
+            shutil.move(str(path), output / path.name)
+    print(f"{teeth.profile.spec.name}: wrote {len(written)} figures to {output}")
+    return 0
 
 
 def _cmd_build(args) -> int:
