@@ -76,7 +76,8 @@ def build_teeth(profile: ProfileResult) -> TeethResult:
 
     spec, params = profile.spec, profile.params
     try:
-        cs = cs_tooth(params, _fs_option(spec, "cs_root_fillet_radius", None))
+        cs_fillet = getattr(spec.circular_spline, "root_fillet_radius", None)
+        cs = cs_tooth(params, cs_fillet)
         if _fs_option(spec, "tooth_profile", "conjugate") == "involute":
             fs = involute_fs_tooth(params)
         else:
@@ -85,6 +86,7 @@ def build_teeth(profile: ProfileResult) -> TeethResult:
                 tip_height=_fs_option(spec, "tip_height", None),
                 tip_margin=_fs_option(spec, "tip_margin", 0.02),
                 fillet_radius=_fs_option(spec, "root_fillet_radius", None),
+                cs_fillet_radius=cs_fillet,
             )
     except NoConjugateFlankError as err:
         raise SpecError(str(err), source=profile.source) from None

@@ -248,7 +248,7 @@ def _dense_left_flank(params: ProfileParameters, curve: PitchCurve, space: CsToo
     return theta[keep], u[keep], v[keep], rc[keep], active
 
 
-def tip_height_limit(params: ProfileParameters, root_height: float | None = None, samples: int = 721) -> float:
+def tip_height_limit(params: ProfileParameters, samples: int = 721, _dense=None, _cs: CsTooth | None = None) -> float:
     """Largest FS tip height above the neutral line for which the tooth clears the CS over the cycle.
 
     The tooth (flanks up to h, tip arc at h) is moved through the whole engagement θ ∈ (−π/2, π/2)
@@ -256,8 +256,8 @@ def tip_height_limit(params: ProfileParameters, root_height: float | None = None
     (bisection, to 1e-7 mm). Capped at the top of the active flank.
     """
     curve, space = PitchCurve(params), CsToothSpace(params)
-    theta, u, v, rc, active = _dense_left_flank(params, curve, space)
-    cs = cs_tooth(params)
+    theta, u, v, rc, active = _dense or _dense_left_flank(params, curve, space)
+    cs = _cs or cs_tooth(params)
     v_top = float(v[-1])
     half_f = 0.5 * params.fs_pitch_diameter
     states = np.linspace(-0.5 * np.pi, 0.5 * np.pi, samples)
@@ -329,6 +329,7 @@ def fs_tooth(
     root_clearance: float | None = None,
     fillet_radius: float | None = None,
     flank_points: int = 61,
+    cs_fillet_radius: float | None = None,
 ) -> FsTooth:
     """The whole FS tooth pitch.
 
@@ -337,10 +338,12 @@ def fs_tooth(
         tip_margin: [mm] taken off the computed limit.
         root_clearance: [mm] CS tip to FS root at the major axis (default 0.25·m).
         fillet_radius: [mm] FS root fillet (default: see module docstring).
+        cs_fillet_radius: [mm] the CS root fillet the tip must clear (default as :func:`cs_tooth`).
     """
     curve, space = PitchCurve(params), CsToothSpace(params)
-    theta, u, v, rc, active = _dense_left_flank(params, curve, space)
-    limit = tip_height_limit(params)
+    dense = _dense_left_flank(params, curve, space)
+    theta, u, v, rc, active = dense
+    limit = tip_height_limit(params, _dense=dense, _cs=cs_tooth(params, cs_fillet_radius))
     h = limit - tip_margin if tip_height is None else tip_height
     c_root = 0.25 * params.module if root_clearance is None else root_clearance
     r_major = 0.5 * params.major_axis_diameter
