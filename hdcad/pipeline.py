@@ -6,6 +6,7 @@ build123d.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from .errors import SpecError
@@ -122,6 +123,36 @@ def check_2d(teeth: TeethResult, angles: int | None = None) -> dict:
 # ---- solids and files (issue "Solid models") ----
 
 
+def drive_dimensions(teeth: TeethResult):
+    """Part dimensions: the default rules of :mod:`hdcad.design.parts`, then what the spec sets.
+
+    Raises:
+        SpecError: the parts do not fit together (rim too thin, bearing larger than the bore, ...).
+    """
+    from dataclasses import replace
+
+    from .design.parts import default_drive_dimensions
+
+    params, spec = teeth.profile.params, teeth.profile.spec
+    dims = default_drive_dimensions(
+        params.fs_pitch_diameter,
+        params.module,
+        teeth.profile.summary["teeth"]["fs_root_diameter"],
+        2.0 * params.cs_root_radius,
+        teeth.curve,
+    )
+    given = spec.part_overrides()
+    changes = {
+        field: replace(getattr(dims, field), **given[key]).validated()
+        for field, key in (("cup", "cup"), ("ring", "ring"), ("bearing", "bearing"), ("wave_generator", "wave_generator"))
+        if given.get(key)
+    }
+    if changes:
+        dims = replace(dims, **changes)
+        dims.bearing.check_fits(dims.cup.inner_diameter)
+    return dims
+
+
 def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None) -> dict:
     """Build every solid of the drive and write STEP, STL, 3MF and report.json to out_root/<name>/.
 
@@ -141,22 +172,15 @@ def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None
     import OCP
 
     from . import __version__
-    from .cad.assembly import build_parts
+    from .cad.assembly import PRINTABLE_PARTS, build_parts
     from .cad.export import export_all
-    from .design.parts import default_drive_dimensions
     from .fileio import write_text_atomic
     from .spec import spec_hash
 
     profile = teeth.profile
     params = profile.params
     facts = profile.summary["teeth"]
-    dims = default_drive_dimensions(
-        params.fs_pitch_diameter,
-        params.module,
-        facts["fs_root_diameter"],
-        2.0 * params.cs_root_radius,
-        teeth.curve,
-    )
+    dims = drive_dimensions(teeth)
     build_info: dict = {}
     t0 = time.perf_counter()
     parts = build_parts(
@@ -166,7 +190,18 @@ def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None
     build_s = time.perf_counter() - t0
     target = Path(out_root) / profile.spec.name
     export_info: dict = {}
-    files = export_all(parts, target, report=export_info)
+    spec = profile.spec
+    formats = set(spec.outputs.formats)
+    files = export_all(
+        parts,
+        target,
+        deflection=spec.mesh.deflection_for(params.module),
+        angular_deflection=math.radians(spec.mesh.angular_deflection_deg),
+        printable=PRINTABLE_PARTS if "3mf" in formats else (),
+        stl="stl" in formats,
+        step="step" in formats,
+        report=export_info,
+    )
     target.chmod(0o755)
     report = {
         "name": profile.spec.name,

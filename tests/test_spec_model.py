@@ -34,8 +34,8 @@ def test_defaults_of_the_new_sections(paper_spec):
     assert fs.tooth_profile == "conjugate" and fs.tip_height is None and fs.tip_margin == 0.02
     assert paper_spec.check.angles == 360 and paper_spec.check.angles_3d == 36
     assert paper_spec.check.design_section == "open_end"
-    assert paper_spec.outputs.formats == ("step", "stl")
-    assert paper_spec.mesh.deflection_for(paper_spec.module) == pytest.approx(0.02)
+    assert paper_spec.outputs.formats == ("step", "stl", "3mf")  # a 3MF of the printable parts by default
+    assert paper_spec.mesh.deflection_for(paper_spec.module) == pytest.approx(0.002)  # min(m/200, 0.005)
     assert paper_spec.check.clearance_for(paper_spec.module) == pytest.approx(0.004)
     assert paper_spec.part_overrides() == {"cup": {}, "ring": {}, "bearing": {}, "wave_generator": {}}
 

@@ -50,7 +50,7 @@ def write_step(shape: bd.Shape, path) -> Path:
 
 def export_all(parts: dict[str, bd.Shape], out_dir, deflection: float = DEFAULT_DEFLECTION,
                angular_deflection: float = DEFAULT_ANGULAR_DEFLECTION, *, printable=PRINTABLE_PARTS,
-               stl: bool = True, report: dict | None = None) -> dict[str, Path]:
+               stl: bool = True, step: bool = True, report: dict | None = None) -> dict[str, Path]:
     """Write every file; return {file name: final path}.
 
     Files: ``<part>.step`` each, ``assembly.step`` (named coloured children), ``<part>.stl`` each
@@ -72,10 +72,11 @@ def export_all(parts: dict[str, bd.Shape], out_dir, deflection: float = DEFAULT_
     seconds, meshes_info, written = {}, {}, {}
     try:
         t0 = time.perf_counter()
-        for name, shape in parts.items():
-            written[f"{name}.step"] = write_step(shape, tmp / f"{name}.step")
-        write_step(assembly(parts), tmp / "assembly.step")
-        written["assembly.step"] = tmp / "assembly.step"
+        if step:
+            for name, shape in parts.items():
+                written[f"{name}.step"] = write_step(shape, tmp / f"{name}.step")
+            write_step(assembly(parts), tmp / "assembly.step")
+            written["assembly.step"] = tmp / "assembly.step"
         seconds["step"] = time.perf_counter() - t0
         meshes = {}
         if stl or printable:

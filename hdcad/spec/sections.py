@@ -116,7 +116,7 @@ class MeshSpec(_Section):
 
     stl_deflection: Optional[float] = Field(
         default=None, gt=0.0, le=10.0,
-        description="largest chord error of the mesh [mm, absolute]; None = module/20",
+        description="largest chord error of the mesh [mm, absolute]; None = min(module/200, 0.005)",
     )
     angular_deflection_deg: float = Field(
         default=5.0, gt=0.0, le=45.0, description="largest angle between neighbouring facets [deg]"
@@ -124,7 +124,8 @@ class MeshSpec(_Section):
 
     def deflection_for(self, module: float) -> float:
         """The chord error in mm (the derived default when not set)."""
-        return self.stl_deflection if self.stl_deflection is not None else module / 20.0
+        # the default keeps every STL's volume within 0.1 % of its solid's (measured on paper-1-80)
+        return self.stl_deflection if self.stl_deflection is not None else min(module / 200.0, 0.005)
 
 
 class CheckSpec(_Section):
@@ -153,7 +154,7 @@ class OutputsSpec(_Section):
     """Which files ``hdcad build`` writes."""
 
     formats: tuple[OutputFormat, ...] = Field(
-        default=("step", "stl"), min_length=1, max_length=3, description="any of 'step', 'stl', '3mf'"
+        default=("step", "stl", "3mf"), min_length=1, max_length=3, description="any of 'step', 'stl', '3mf'"
     )
 
     @field_validator("formats")
