@@ -12,6 +12,7 @@ import pytest
 
 from hdcad.cli import main
 from hdcad.report import FLANK_CSV_COLUMNS
+from table1 import TABLE1
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -24,16 +25,7 @@ def test_profile_json_has_the_table1_numbers():
     proc = run_cli("profile", "--json")
     assert proc.returncode == 0, proc.stderr
     data = json.loads(proc.stdout)
-    for key, printed, digits in [
-        ("flexspline_pitch_diameter", 61.95, 2),
-        ("radial_deformation", 1.72, 2),
-        ("major_axis_diameter", 63.66, 2),
-        ("cs_relative_pitch_diameter", 62.72, 2),
-        ("cs_base_radius", 30.45, 2),
-        ("cs_reference_diameter", 64.8, 1),
-        ("cs_generating_pitch_diameter", 65.6, 1),
-        ("cs_space_width", 0.92, 2),
-    ]:
+    for _, key, printed, digits in TABLE1:
         assert round(data[key], digits) == printed
     assert data["reduction_ratio"] == 80.0
     contact = data["contact"]

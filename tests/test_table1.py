@@ -1,22 +1,11 @@
 """The paper's Table 1, from its inputs, rounded as printed."""
 
 import pytest
+from table1 import TABLE1
 
 
-@pytest.mark.parametrize(
-    "attribute, printed, decimals",
-    [
-        ("fs_pitch_diameter", 61.95, 2),
-        ("radial_deformation", 1.72, 2),
-        ("major_axis_diameter", 63.66, 2),
-        ("cs_relative_pitch_diameter", 62.72, 2),
-        ("cs_base_radius", 30.45, 2),
-        ("cs_reference_diameter", 64.8, 1),
-        ("cs_generating_pitch_diameter", 65.6, 1),
-        ("cs_space_width", 0.92, 2),
-    ],
-)
-def test_table1_number(paper_params, attribute, printed, decimals):
+@pytest.mark.parametrize("attribute, key, printed, decimals", TABLE1)
+def test_table1_number(paper_params, attribute, key, printed, decimals):
     assert round(getattr(paper_params, attribute), decimals) == pytest.approx(printed, abs=1e-12)
 
 
