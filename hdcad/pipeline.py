@@ -101,7 +101,20 @@ def build_teeth(profile: ProfileResult) -> TeethResult:
     tip_thickness = facts.get("fs_tooth_thickness_tip")
     if tip_thickness is not None and tip_thickness < MIN_TIP_LAND_MODULES * params.module:
         warnings.append(f"FS tooth thickness at the tip {tip_thickness:.4f} mm is below {MIN_TIP_LAND_MODULES} m")
-    n_min = profile.summary["contact"]["teeth_in_contact"]["min"]
+    # contact happens only on the part of the flank below the tip: count teeth on that part
+    import numpy as np
+
+    from .theory.design import teeth_in_contact
+
+    left = profile.flanks[0]
+    top = min(fs.tip_height, float(left.v.max()))
+    phi_top = float(np.interp(top, left.v, left.phi)) if np.all(np.diff(left.v) > 0) else float(left.phi[-1])
+    contact = profile.summary["contact"]
+    contact["teeth_in_contact_full_flank"] = contact["teeth_in_contact"]
+    n_lo, n_hi = teeth_in_contact(params, [(float(left.phi[0]), phi_top), (-phi_top, -float(left.phi[0]))])
+    contact["teeth_in_contact"] = {"min": n_lo, "max": n_hi}
+    contact["phi_deg_below_tip"] = [math.degrees(float(left.phi[0])), math.degrees(phi_top)]
+    n_min = contact["teeth_in_contact"]["min"]
     if n_min < MIN_TEETH_IN_CONTACT:
         warnings.append(f"only {n_min} FS teeth in contact at some moments (fewer than {MIN_TEETH_IN_CONTACT})")
     profile.summary["teeth"] = facts
@@ -116,7 +129,9 @@ def check_2d(teeth: TeethResult, angles: int | None = None) -> dict:
     spec = teeth.profile.spec
     check_spec = getattr(spec, "check", None)
     n = angles or getattr(check_spec, "angles", None) or CheckSettings.angles
-    settings = CheckSettings(angles=int(n))
+    dims = drive_dimensions(teeth)
+    depth = 0.5 * teeth.profile.params.fs_pitch_diameter - 0.5 * dims.cup.inner_diameter
+    settings = CheckSettings(angles=int(n), bore_depth=depth)
     return MeshingCheck2D(teeth.curve, teeth.fs, teeth.cs, settings).run()
 
 
@@ -222,3 +237,40 @@ def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None
     }
     write_text_atomic(target / "report.json", json.dumps(report, indent=2, default=str))
     return report
+
+
+# ---- the assembled drive in 3D (issue "3D verification of the assembled drive") ----
+
+
+def drive_dimensions(teeth: TeethResult):
+    """The part dimensions ``build_outputs`` builds with (hdcad.design.parts defaults)."""
+    from .design.parts import default_drive_dimensions
+
+    params = teeth.profile.params
+    facts = teeth.profile.summary["teeth"]
+    return default_drive_dimensions(
+        params.fs_pitch_diameter, params.module, facts["fs_root_diameter"], 2.0 * params.cs_root_radius, teeth.curve
+    )
+
+
+def check_3d(teeth: TeethResult, angles: int | None = None, **settings) -> dict:
+    """The 3D check of the assembly in its working state (interference volumes, press fit, coned sections).
+
+    Args:
+        angles: WG angles over a full turn (default spec.check.angles_3d, 36).
+        settings: overrides of :class:`hdcad.check.assembly3d.Check3DSettings` fields.
+    Returns:
+        the report; ``report["summary"]["passed"]`` and ``["reason"]`` give the verdict.
+    Raises:
+        KernelError: building or meshing a part failed.
+    """
+    from .check.assembly3d import run_check_3d, settings_for
+
+    return run_check_3d(teeth, drive_dimensions(teeth), settings_for(teeth.profile.spec, angles, **settings))
+
+
+def check_meshes(folder) -> dict:
+    """trimesh checks of every STL in folder (watertight, consistent winding, volume > 0, one body)."""
+    from .check.meshcheck import check_stl_files
+
+    return check_stl_files(folder)

@@ -52,7 +52,7 @@ class CheckSettings:
     flank_points: int = 31
     arc_points: int = 5
     bore_depth: float | None = None
-    """Neutral line to FS bore [mm]; None = 1.5 × (neutral line to root) + 0.5·m."""
+    """Neutral line to FS bore [mm] (the pipeline passes the cup's); None = 1.5 × (neutral line to root) + 0.5·m."""
 
 
 def _cross_section(contours):
