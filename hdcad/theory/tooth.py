@@ -488,6 +488,17 @@ def involute_fs_tooth(params: ProfileParameters, flank_points: int = 61) -> FsTo
         Segment("left_flank", "spline", left_down),
         Segment("root", "arc", root_left, origin, r_root),
     )
-    outline = PitchOutline(zf, False, segments, {"fs_tip_height": m, "fs_root_height": -1.25 * m, "profile": "involute"})
+    facts = {
+        "profile": "involute",
+        "fs_tip_height": m,
+        "fs_tip_height_limit": None,
+        "fs_root_height": -1.25 * m,
+        "fs_tip_diameter": 2 * r_tip,
+        "fs_root_diameter": 2 * r_root,
+        "fs_tooth_thickness_tip": 2 * r_tip * float(half[-1]),
+        "fs_tooth_thickness_pitch_line": math.pi * m / 2,
+        "fs_tooth_thickness_root": 2 * float(right_up[0, 0]),
+    }
+    outline = PitchOutline(zf, False, segments, facts)
     frame = np.vstack([outline.polyline(), segments[-1].end]) - [0.0, half_f]
     return FsTooth(outline, frame, m, m, -1.25 * m, (r_base - half_f, m))
