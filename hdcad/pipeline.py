@@ -113,6 +113,7 @@ def build_teeth(profile: ProfileResult) -> TeethResult:
     contact["teeth_in_contact_full_flank"] = contact["teeth_in_contact"]
     n_lo, n_hi = teeth_in_contact(params, [(float(left.phi[0]), phi_top), (-phi_top, -float(left.phi[0]))])
     contact["teeth_in_contact"] = {"min": n_lo, "max": n_hi}
+    contact["teeth_in_contact_fraction"] = [n_lo / params.fs_tooth_count, n_hi / params.fs_tooth_count]
     contact["phi_deg_below_tip"] = [math.degrees(float(left.phi[0])), math.degrees(phi_top)]
     n_min = contact["teeth_in_contact"]["min"]
     if n_min < MIN_TEETH_IN_CONTACT:
