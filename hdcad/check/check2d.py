@@ -25,9 +25,10 @@ from scipy.spatial import cKDTree
 
 from ..theory.kinematics import PitchCurve
 from ..theory.meshing import (
-    cs_inner_outline,
     deformed_bore,
     deformed_fs_outline,
+    engaged_chains,
+    engaged_teeth,
     tooth_margins,
     tooth_state_phis,
 )
@@ -50,6 +51,9 @@ class CheckSettings:
     nudge_angles: int = 12
     """How many of the angles get the nudge test (evenly spread)."""
     flank_points: int = 31
+    cs_flank_points: int | None = None
+    """None: the outline's own resolution. CS flank chords bulge into the space (air), so a coarse
+    CS polygon shows false overlap at exact contact (31 points gave 2e-6 mm² at m = 1.25)."""
     arc_points: int = 5
     bore_depth: float | None = None
     """Neutral line to FS bore [mm] (the pipeline passes the cup's); None = 1.5 × (neutral line to root) + 0.5·m."""
@@ -69,9 +73,13 @@ class MeshingCheck2D:
         frame = fs.outline.polyline(settings.flank_points, settings.arc_points)
         frame = np.vstack([frame, fs.outline.segments[-1].end]) - [0.0, 0.5 * curve.params.fs_pitch_diameter]
         self.fs = dataclasses.replace(fs, tooth_frame=frame)
+        self.fs_exact = fs  # full resolution, for the per-tooth gaps and penetration
         params = curve.params
-        inner = cs_inner_outline(cs)
+        inner = cs.outline.ring_polygon(settings.cs_flank_points, settings.arc_points)
         r_out = cs.boundary_radius[-1] + 2.0 * params.module
+        self._r_out = r_out
+        pitch = cs.outline.polyline(settings.cs_flank_points, settings.arc_points)
+        self._cs_pitch = np.vstack([pitch, cs.outline.segments[-1].end])
         ring_angle = np.linspace(0, 2 * math.pi, 720, endpoint=False)
         outer = np.column_stack([-r_out * np.sin(ring_angle), r_out * np.cos(ring_angle)])
         self.cs_section = _cross_section([outer, inner[::-1]])  # outer CCW, toothed hole CW
@@ -91,8 +99,56 @@ class MeshingCheck2D:
         return _cross_section([outer, bore]), outer
 
     def overlap_area(self, phi: float, rotation: float = 0.0) -> float:
-        section, _ = self.fs_section(phi, rotation)
-        return float((section ^ self.cs_section).area())
+        """FS ∩ CS area at WG angle φ (windowed where that is exact, else the full rings)."""
+        windows = self.windows(phi, rotation)
+        if windows is None:
+            section, _ = self.fs_section(phi, rotation)
+            return float((section ^ self.cs_section).area())
+        fs_part, cs_part, _ = windows
+        return float((fs_part ^ cs_part).area())
+
+    def windows(self, phi: float, rotation: float = 0.0):
+        """(FS pies, CS sectors, engaged FS points) around the engaged teeth, or None.
+
+        Teeth that cannot reach the CS tip circle (less the clearance range) cannot overlap the CS
+        or come within the clearance range, so the booleans need only pie slices of the FS over
+        the engaged runs (closed through the centre, all of it FS material or bore inside the CS
+        tip circle) against CS sectors one pitch wider. Exact; None when a run is too long for a
+        pie slice (then the full rings are used).
+        """
+        zf = self.fs.outline.tooth_count
+        engaged = engaged_teeth(self.curve, self.fs, phi, self._engage_radius)
+        chains = engaged_chains(self.curve, self.fs, phi, engaged, rotation)
+        if not chains or any(len(c) > (zf // 3) * len(self.fs.tooth_frame) for c in chains):
+            return None if chains else ([], [], np.empty((0, 2)))
+        pies, sectors = [], []
+        pitch = 2.0 * math.pi / self.cs.outline.tooth_count
+        for chain in chains:
+            pies.append(np.vstack([chain, [[0.0, 0.0]]]))
+            a0 = math.atan2(-chain[0, 0], chain[0, 1])
+            a1 = a0 + (math.atan2(-chain[-1, 0], chain[-1, 1]) - a0) % (2.0 * math.pi)
+            j0, j1 = math.floor(a0 / pitch) - 1, math.ceil(a1 / pitch) + 1
+            sectors.append(self._cs_sector(j0, j1))
+        fs_part = _cross_section(pies)
+        cs_part = _cross_section(sectors)
+        return fs_part, cs_part, np.vstack(chains)
+
+    def _cs_sector(self, j0: int, j1: int) -> np.ndarray:
+        """CS material from pitch j0 to pitch j1 (counter-clockwise), up to the outer radius."""
+        js = np.arange(j0, j1 + 1)
+        ang = js[:, None] * (2.0 * math.pi / self.cs.outline.tooth_count)
+        x, y = self._cs_pitch[None, :-1, 0], self._cs_pitch[None, :-1, 1]
+        c, s = np.cos(ang), np.sin(ang)
+        inner = np.column_stack([(x * c - y * s).ravel(), (x * s + y * c).ravel()])
+        last = self._cs_pitch[-1]
+        a_end = ang[-1, 0]
+        inner = np.vstack([inner, [last[0] * math.cos(a_end) - last[1] * math.sin(a_end),
+                                   last[0] * math.sin(a_end) + last[1] * math.cos(a_end)]])
+        a_first = math.atan2(-inner[0, 0], inner[0, 1])
+        a_last = a_first + (math.atan2(-inner[-1, 0], inner[-1, 1]) - a_first) % (2.0 * math.pi)
+        arc = np.linspace(a_last, a_first, max(8, int((a_last - a_first) / 0.01)))
+        outer = np.column_stack([-self._r_out * np.sin(arc), self._r_out * np.cos(arc)])
+        return np.vstack([inner, outer])[::-1]  # counter-clockwise
 
     def min_clearance(self, outer: np.ndarray) -> float:
         near = outer[np.hypot(outer[:, 0], outer[:, 1]) > self._engage_radius]
@@ -104,7 +160,7 @@ class MeshingCheck2D:
     def backlash(self, phis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         params = self.curve.params
         states = tooth_state_phis(phis, params.fs_tooth_count, params.cs_tooth_count)
-        ccw, cw, pen = tooth_margins(self.curve, self.fs, self.cs, states)
+        ccw, cw, pen = tooth_margins(self.curve, self.fs_exact, self.cs, states)
         return ccw.min(axis=1), cw.min(axis=1), pen.max(axis=1)
 
     def run(self) -> dict:
@@ -112,8 +168,13 @@ class MeshingCheck2D:
         phis = np.linspace(0.0, 2 * math.pi, s.angles, endpoint=False)
         areas, clearances = np.empty(s.angles), np.empty(s.angles)
         for j, phi in enumerate(phis):
-            section, outer = self.fs_section(phi)
-            areas[j] = (section ^ self.cs_section).area()
+            windows = self.windows(phi)
+            if windows is None:
+                section, outer = self.fs_section(phi)
+                areas[j] = (section ^ self.cs_section).area()
+            else:
+                fs_part, cs_part, outer = windows
+                areas[j] = (fs_part ^ cs_part).area() if len(outer) else 0.0
             clearances[j] = self.min_clearance(outer)
         ccw, cw, penetration = self.backlash(phis)
         nudges = []

@@ -90,12 +90,64 @@ def tooth_margins(curve: PitchCurve, fs: FsTooth, cs: CsTooth, state_phi):
     engaged = curve.radius(theta) + reach >= r_tip
     if engaged.any():
         x, y = _studied_tooth(curve, fs, flat[engaged])
-        rho, ang = np.hypot(x, y), cs.wrap(polar_angle(x, y))
-        half = cs.half_angle_at(np.clip(rho, r_tip, r_root))
-        outside, beyond = rho < r_tip, rho > r_root
-        ccw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half - ang)).min(axis=1)
-        cw_all[engaged] = np.where(outside, np.inf, np.where(beyond, -np.inf, half + ang)).min(axis=1)
-        margin = circumferential_margin(cs, rho, ang)
-        pen_all[engaged] = np.maximum(-margin.min(axis=1), 0.0)
+        rho = np.hypot(x, y)
+        # only points that reach the CS tip circle matter; evaluate the CS boundary there alone
+        rows, cols = np.nonzero(rho >= r_tip)
+        n = x.shape[0]
+        ccw = np.full(n, np.inf)
+        cw = np.full(n, np.inf)
+        pen = np.zeros(n)
+        if rows.size:
+            r_sel = rho[rows, cols]
+            ang = cs.wrap(polar_angle(x[rows, cols], y[rows, cols]))
+            half = cs.half_angle_at(np.minimum(r_sel, r_root))
+            beyond = r_sel > r_root
+            np.minimum.at(ccw, rows, np.where(beyond, -np.inf, half - ang))
+            np.minimum.at(cw, rows, np.where(beyond, -np.inf, half + ang))
+            margin = circumferential_margin(cs, r_sel, ang)
+            np.maximum.at(pen, rows, -margin)
+        ccw_all[engaged], cw_all[engaged] = ccw, cw
+        pen_all[engaged] = np.maximum(pen, 0.0)
     shape = state_phi.shape
     return ccw_all.reshape(shape), cw_all.reshape(shape), pen_all.reshape(shape)
+
+
+def engaged_teeth(curve: PitchCurve, fs: FsTooth, phi: float, radius: float) -> np.ndarray:
+    """Which FS teeth can reach ``radius`` at WG angle φ (a strict bound: r(θ_k) + max |tooth point|).
+
+    Teeth that cannot reach the CS tip circle cannot touch the CS, whatever their exact shape.
+    """
+    zf, zr = fs.outline.tooth_count, curve.params.cs_tooth_count
+    theta = curve.theta_of_phi(tooth_state_phis(phi, zf, zr))
+    r0 = curve.radius(0.0)
+    reach = np.hypot(fs.tooth_frame[:, 0], fs.tooth_frame[:, 1] + r0).max() - r0
+    return curve.radius(theta) + reach >= radius
+
+
+def engaged_chains(curve: PitchCurve, fs: FsTooth, phi: float, engaged: np.ndarray, rotation: float = 0.0):
+    """The FS outline over each cyclic run of engaged teeth, as open chains (counter-clockwise).
+
+    Each chain runs from the first tooth's pitch start to the last tooth's pitch end.
+    """
+    zf, zr = fs.outline.tooth_count, curve.params.cs_tooth_count
+    idx = np.nonzero(engaged)[0]
+    if idx.size == 0:
+        return []
+    # cyclic runs: start a run wherever the previous tooth is not engaged
+    starts = [k for k in idx if not engaged[(k - 1) % zf]]
+    if not starts:  # every tooth engaged
+        starts = [0]
+    chains = []
+    for k0 in starts:
+        ks = [k0]
+        while engaged[(ks[-1] + 1) % zf] and len(ks) < zf:
+            ks.append(ks[-1] + 1)
+        ks = np.array(ks)
+        phis = phi + 2.0 * math.pi * ks / zr
+        pose = curve.pose(curve.theta_of_phi(phis))
+        pts = fs.tooth_frame
+        x, y = place_points(pose, pts[:, 0], pts[:, 1])
+        x, y = _rotate(x, y, (2.0 * math.pi * ks / zr)[:, None] + rotation)
+        body = np.column_stack([x[:, :-1].ravel(), y[:, :-1].ravel()])
+        chains.append(np.vstack([body, [x[-1, -1], y[-1, -1]]]))
+    return chains

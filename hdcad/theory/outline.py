@@ -91,9 +91,10 @@ class PitchOutline:
         parts = [seg.resampled(spline_points if seg.kind != "arc" else arc_points)[:-1] for seg in self.segments]
         return np.concatenate(parts, axis=0)
 
-    def ring_polygon(self) -> np.ndarray:
-        """The whole closed ring outline as one (N, 2) polygon, counter-clockwise."""
-        pts = self.polyline()
+    def ring_polygon(self, spline_points: int | None = None, arc_points: int | None = None) -> np.ndarray:
+        """The whole closed ring outline as one (N, 2) polygon, counter-clockwise (resampling as in
+        :meth:`polyline`)."""
+        pts = self.polyline(spline_points, arc_points)
         k = np.arange(self.tooth_count)[:, None, None]
         ang = k * self.pitch_angle
         c, s = np.cos(ang), np.sin(ang)
