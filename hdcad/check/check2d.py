@@ -80,6 +80,7 @@ class MeshingCheck2D:
         self._r_out = r_out
         pitch = cs.outline.polyline(settings.cs_flank_points, settings.arc_points)
         self._cs_pitch = np.vstack([pitch, cs.outline.segments[-1].end])
+        self._sectors: dict = {}
         ring_angle = np.linspace(0, 2 * math.pi, 720, endpoint=False)
         outer = np.column_stack([-r_out * np.sin(ring_angle), r_out * np.cos(ring_angle)])
         self.cs_section = _cross_section([outer, inner[::-1]])  # outer CCW, toothed hole CW
@@ -104,11 +105,11 @@ class MeshingCheck2D:
         if windows is None:
             section, _ = self.fs_section(phi, rotation)
             return float((section ^ self.cs_section).area())
-        fs_part, cs_part, _ = windows
-        return float((fs_part ^ cs_part).area())
+        pairs, _ = windows
+        return float(sum((pie ^ sector).area() for pie, sector in pairs))
 
     def windows(self, phi: float, rotation: float = 0.0):
-        """(FS pies, CS sectors, engaged FS points) around the engaged teeth, or None.
+        """([(FS pie, CS sector) per engaged run], engaged FS points), or None.
 
         Teeth that cannot reach the CS tip circle (less the clearance range) cannot overlap the CS
         or come within the clearance range, so the booleans need only pie slices of the FS over
@@ -120,20 +121,25 @@ class MeshingCheck2D:
         engaged = engaged_teeth(self.curve, self.fs, phi, self._engage_radius)
         chains = engaged_chains(self.curve, self.fs, phi, engaged, rotation)
         if not chains or any(len(c) > (zf // 3) * len(self.fs.tooth_frame) for c in chains):
-            return None if chains else ([], [], np.empty((0, 2)))
-        pies, sectors = [], []
+            return None if chains else ([], np.empty((0, 2)))
+        pairs = []
         pitch = 2.0 * math.pi / self.cs.outline.tooth_count
         for chain in chains:
-            pies.append(np.vstack([chain, [[0.0, 0.0]]]))
+            pie = _cross_section([np.vstack([chain, [[0.0, 0.0]]])])
             a0 = math.atan2(-chain[0, 0], chain[0, 1])
             a1 = a0 + (math.atan2(-chain[-1, 0], chain[-1, 1]) - a0) % (2.0 * math.pi)
             j0, j1 = math.floor(a0 / pitch) - 1, math.ceil(a1 / pitch) + 1
-            sectors.append(self._cs_sector(j0, j1))
-        fs_part = _cross_section(pies)
-        cs_part = _cross_section(sectors)
-        return fs_part, cs_part, np.vstack(chains)
+            pairs.append((pie, self._cs_sector(j0, j1)))
+        return pairs, np.vstack(chains)
 
-    def _cs_sector(self, j0: int, j1: int) -> np.ndarray:
+    def _cs_sector(self, j0: int, j1: int):
+        """CS material from pitch j0 to pitch j1 as a CrossSection (cached: the CS does not move)."""
+        key = (j0, j1)
+        if key not in self._sectors:
+            self._sectors[key] = _cross_section([self._cs_sector_polygon(j0, j1)])
+        return self._sectors[key]
+
+    def _cs_sector_polygon(self, j0: int, j1: int) -> np.ndarray:
         """CS material from pitch j0 to pitch j1 (counter-clockwise), up to the outer radius."""
         js = np.arange(j0, j1 + 1)
         ang = js[:, None] * (2.0 * math.pi / self.cs.outline.tooth_count)
@@ -173,8 +179,8 @@ class MeshingCheck2D:
                 section, outer = self.fs_section(phi)
                 areas[j] = (section ^ self.cs_section).area()
             else:
-                fs_part, cs_part, outer = windows
-                areas[j] = (fs_part ^ cs_part).area() if len(outer) else 0.0
+                pairs, outer = windows
+                areas[j] = sum((pie ^ sector).area() for pie, sector in pairs)
             clearances[j] = self.min_clearance(outer)
         ccw, cw, penetration = self.backlash(phis)
         nudges = []
