@@ -140,33 +140,23 @@ def check_2d(teeth: TeethResult, angles: int | None = None) -> dict:
 
 
 def drive_dimensions(teeth: TeethResult):
-    """Part dimensions: the default rules of :mod:`hdcad.design.parts`, then what the spec sets.
+    """Part dimensions: the rules of :mod:`hdcad.design.parts` run with what the spec sets.
 
     Raises:
         SpecError: the parts do not fit together (rim too thin, bearing larger than the bore, ...).
     """
-    from dataclasses import replace
-
     from .design.parts import default_drive_dimensions
 
     params, spec = teeth.profile.params, teeth.profile.spec
-    dims = default_drive_dimensions(
+    return default_drive_dimensions(
         params.fs_pitch_diameter,
         params.module,
         teeth.profile.summary["teeth"]["fs_root_diameter"],
         2.0 * params.cs_root_radius,
         teeth.curve,
+        bore_type=spec.wave_generator.bore_type,
+        overrides=spec.part_overrides(),
     )
-    given = spec.part_overrides()
-    changes = {
-        field: replace(getattr(dims, field), **given[key]).validated()
-        for field, key in (("cup", "cup"), ("ring", "ring"), ("bearing", "bearing"), ("wave_generator", "wave_generator"))
-        if given.get(key)
-    }
-    if changes:
-        dims = replace(dims, **changes)
-        dims.bearing.check_fits(dims.cup.inner_diameter)
-    return dims
 
 
 def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None) -> dict:
@@ -241,17 +231,6 @@ def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None
 
 
 # ---- the assembled drive in 3D (issue "3D verification of the assembled drive") ----
-
-
-def drive_dimensions(teeth: TeethResult):
-    """The part dimensions ``build_outputs`` builds with (hdcad.design.parts defaults)."""
-    from .design.parts import default_drive_dimensions
-
-    params = teeth.profile.params
-    facts = teeth.profile.summary["teeth"]
-    return default_drive_dimensions(
-        params.fs_pitch_diameter, params.module, facts["fs_root_diameter"], 2.0 * params.cs_root_radius, teeth.curve
-    )
 
 
 def check_3d(teeth: TeethResult, angles: int | None = None, **settings) -> dict:

@@ -380,8 +380,11 @@ class BearingDimensions:
 
     @classmethod
     def default_for(cls, fs_root_diameter: float, fs_pitch_diameter: float, module: float,
-                    **overrides) -> "BearingDimensions":
+                    rim_thickness: float | None = None, **overrides) -> "BearingDimensions":
         """Pick the bearing whose outer race fits the FS bore.
+
+        With ``rim_thickness`` (the user set the rim) the bore is fixed: the largest table bearing
+        with root − 2·rim − 4·m ≤ D ≤ root − 2·rim, else one scaled to D = root − 2·rim.
 
         Rule: the largest table bearing with D ≤ root − 2·rim_min (rim_min = max(0.5·m, 0.006·d_of))
         and D ≥ root − 2·rim_max (rim_max = 3·max(0.5·m, 0.012·d_of)). If no table size falls in
@@ -393,6 +396,10 @@ class BearingDimensions:
         rim_min = max(0.5 * m, 0.006 * d_of)
         rim_rule = max(0.5 * m, 0.012 * d_of)
         d_hi, d_lo = root - 2.0 * rim_min, root - 2.0 * 3.0 * rim_rule
+        if rim_thickness is not None:
+            rim_rule = float(rim_thickness)
+            d_hi = root - 2.0 * rim_rule - _HOLE_FIT_TOLERANCE
+            d_lo = d_hi - 4.0 * m
         fitting = [name for name, row in BEARING_TABLE.items() if d_lo <= row[1] <= d_hi + _HOLE_FIT_TOLERANCE]
         if fitting:
             best = max(fitting, key=lambda name: BEARING_TABLE[name][1])
@@ -628,21 +635,30 @@ class DriveDimensions:
 
 
 def default_drive_dimensions(fs_pitch_diameter: float, module: float, fs_root_diameter: float,
-                             cs_root_diameter: float, curve=None, bore_type: str = "keyway") -> DriveDimensions:
-    """Default dimensions of all parts: bearing chosen for the FS root, rim sized to the bearing.
+                             cs_root_diameter: float, curve=None, bore_type: str = "keyway",
+                             overrides: dict | None = None) -> DriveDimensions:
+    """Dimensions of all parts: bearing chosen for the FS root, rim sized to the bearing.
 
     Args:
         fs_pitch_diameter: d_of [mm]; module: m [mm].
         fs_root_diameter, cs_root_diameter: from the tooth outlines [mm].
         curve: the PitchCurve; if given, the cam wall around the shaft bore is checked.
+        overrides: values the user set, per part (keys cup, ring, bearing, wave_generator); each
+            part's rules run with them, so derived values (e.g. a key for the given bore) follow.
     Raises:
         SpecError: some part breaks a rule.
     """
-    bearing = BearingDimensions.default_for(fs_root_diameter, fs_pitch_diameter, module)
-    cup = CupDimensions.default_for(fs_pitch_diameter, module, fs_root_diameter, bearing.outer_diameter)
+    given = {key: dict(value) for key, value in (overrides or {}).items()}
+    bearing = BearingDimensions.default_for(fs_root_diameter, fs_pitch_diameter, module,
+                                            rim_thickness=given.get("cup", {}).get("rim_thickness"),
+                                            **given.get("bearing", {}))
+    cup = CupDimensions.default_for(fs_pitch_diameter, module, fs_root_diameter, bearing.outer_diameter,
+                                    **given.get("cup", {}))
     bearing.check_fits(cup.inner_diameter)
-    ring = CsRingDimensions.default_for(fs_pitch_diameter, module, cs_root_diameter, face_width=cup.face_width)
-    wg = WaveGeneratorDimensions.default_for(fs_pitch_diameter, bearing, bore_type=bore_type)
+    ring_given = {"face_width": cup.face_width, **given.get("ring", {})}
+    ring = CsRingDimensions.default_for(fs_pitch_diameter, module, cs_root_diameter, **ring_given)
+    wg = WaveGeneratorDimensions.default_for(fs_pitch_diameter, bearing, bore_type=bore_type,
+                                             **given.get("wave_generator", {}))
     notes = {}
     if curve is not None:
         cam_off = bearing_offsets(curve.d_of, cup.inner_diameter, bearing)["inner_race_inner"]
