@@ -33,6 +33,9 @@ def _build_parser() -> argparse.ArgumentParser:
     _add_spec_argument(check)
     check.add_argument("--angles", type=int, default=None, help="WG angles over a full revolution (default 360)")
     check.add_argument("--json", action="store_true", help="print the full report as JSON")
+    check.add_argument("--3d", dest="three_d", action="store_true",
+                       help="also check the assembled drive in 3D (coned FS, interference volumes, sections)")
+    check.add_argument("--angles-3d", type=int, default=None, help="WG angles of the 3D check (default 36)")
     check.set_defaults(handler=_cmd_check)
 
     plot = sub.add_parser("plot", help="write the paper's figures and the check curves as PNG and SVG")
@@ -44,7 +47,9 @@ def _build_parser() -> argparse.ArgumentParser:
     build = sub.add_parser("build", help="build the solids and write STEP, STL, 3MF and report.json")
     _add_spec_argument(build)
     build.add_argument("-o", "--output", default="outputs", help="output folder (default: outputs/)")
-    build.add_argument("--check", action="store_true", help="run the 2D meshing check first (exit 1 if it fails)")
+    build.add_argument("--check", action="store_true",
+                       help="run the 2D check, the 3D check and the STL mesh checks (exit 1 if any fails)")
+    build.add_argument("--angles-3d", type=int, default=None, help="WG angles of the 3D check (default 36)")
     build.set_defaults(handler=_cmd_build)
     _add_spec_commands(sub)
     return parser
@@ -129,8 +134,13 @@ def _cmd_check(args) -> int:
     teeth = build_teeth(solve_profile(args.spec))
     report = check_2d(teeth, args.angles)
     summary = report["summary"]
+    report_3d = _run_3d(teeth, args.angles_3d) if args.three_d else None
     if args.json:
-        print(json.dumps({"name": teeth.profile.spec.name, "check_2d": report}, indent=2))
+        out = {"name": teeth.profile.spec.name, "check_2d": report}
+        if report_3d is not None:
+            out["check_3d"] = report_3d
+        print(json.dumps(out, indent=2, default=str))
+        return 0 if summary["passed"] and (report_3d is None or report_3d["summary"]["passed"]) else 1
     else:
         verdict = "PASSED" if summary["passed"] else "FAILED"
         print(f"{teeth.profile.spec.name}: 2D meshing check over {summary['angles']} WG angles: {verdict}")
@@ -138,7 +148,50 @@ def _cmd_check(args) -> int:
             print(f"  {key:24s} {summary[key]:.6g}")
         if summary["reason"]:
             print(f"  reason: {summary['reason']}")
+    if report_3d is not None:
+        print(_format_3d(teeth.profile.spec.name, report_3d["summary"]))
+        return 0 if summary["passed"] and report_3d["summary"]["passed"] else 1
     return 0 if summary["passed"] else 1
+
+
+def _run_3d(teeth, angles):
+    from .errors import SpecError
+    from .pipeline import check_3d
+
+    if angles is not None and not 1 <= angles <= 3600:
+        raise SpecError("must be between 1 and 3600", key="--angles-3d", value=angles)
+    return check_3d(teeth, angles)
+
+
+def _format_3d(name: str, s: dict, meshes: dict | None = None) -> str:
+    """A short table of the 3D check (and the STL mesh checks)."""
+    verdict = "PASSED" if s["passed"] else "FAILED"
+    lines = [f"{name}: 3D check over {s['angles']} WG angles, design section {s['design_section']}: {verdict}"]
+    lines.append(f"  {'FS ∩ CS volume (max)':30s} {s['max_fs_cs_volume_mm3']:.4g} mm³ (tolerance {s['volume_tolerance_mm3']:.2g})")
+    if s.get("max_wg_cs_volume_mm3") is not None:
+        lines.append(f"  {'WG ∩ CS volume (max)':30s} {s['max_wg_cs_volume_mm3']:.4g} mm³")
+    if s.get("press_fit"):
+        pf = s["press_fit"]
+        lines.append(f"  {'bearing ∩ FS bore (press fit)':30s} {pf['max_volume_mm3']:.4g} mm³, depth {pf['max_depth_mm'] * 1000:.1f} µm "
+                     f"(centre plane {pf['depth_at_wg_centre_mm'] * 1000:.1f} µm)")
+    lines.append(f"  {'section':10s} {'z mm':>7s} {'δ(z) mm':>8s} {'penetr µm':>9s} {'tip clr µm':>10s} {'play ″':>9s}  state")
+    for sec, row in s["sections"].items():
+        mark = " (design)" if row["design"] else ""
+        lines.append(f"  {sec:10s} {row['z_mm']:7.2f} {row['delta_mm']:8.4f} {row['penetration_mm'] * 1000:9.3f} "
+                     f"{row['tip_clearance_mm'] * 1000:10.2f} {min(row['max_backlash_arcsec'], 1e6):9.1f}  {row['state']}{mark}")
+    for state, runs in s.get("along_face_width", {}).items():
+        if runs:
+            lines.append(f"  {state} for z in " + ", ".join(f"{a:.2f}..{b:.2f}" for a, b in runs) + " mm")
+    if meshes is not None:
+        m = meshes["summary"]
+        lines.append(f"  {'STL mesh checks':30s} {m['files']} files: {'PASSED' if m['passed'] else 'FAILED'}")
+    for w in s.get("warnings", []):
+        lines.append(f"  warning: {w}")
+    if s["reason"]:
+        lines.append(f"  reason: {s['reason']}")
+    if meshes is not None and meshes["summary"]["reason"]:
+        lines.append(f"  mesh reason: {meshes['summary']['reason']}")
+    return "\n".join(lines)
 
 
 def _cmd_plot(args) -> int:
@@ -177,10 +230,34 @@ def _cmd_build(args) -> int:
     report = build_outputs(teeth, output, check_report)
     folder = output / teeth.profile.spec.name
     print(f"{teeth.profile.spec.name}: wrote {len(report['files'])} files and report.json to {folder}")
+    failed = False
+    if check_report is not None:
+        failed = _checks_after_build(teeth, folder, report, args.angles_3d)
     if check_report is not None and not check_report["summary"]["passed"]:
         print(f"  2D check FAILED: {check_report['summary']['reason']}", file=sys.stderr)
         return 1
-    return 0
+    return 1 if failed else 0
+
+
+def _checks_after_build(teeth, folder: Path, report: dict, angles_3d) -> bool:
+    """3D check and STL mesh checks of a build, added to its report.json; True if any failed."""
+    from .fileio import write_text_atomic
+    from .pipeline import check_meshes
+
+    meshes = check_meshes(folder)
+    report_3d = _run_3d(teeth, angles_3d)
+    checks = report.setdefault("checks", {})
+    checks["check_3d"] = report_3d["summary"]
+    checks["check_3d_per_angle"] = {k: report_3d[k] for k in ("wg_angle_deg", "fs_cs_volume_mm3",
+                                                               "race_fs_volume_mm3", "wg_cs_volume_mm3")}
+    checks["meshes"] = meshes
+    write_text_atomic(folder / "report.json", json.dumps(report, indent=2, default=str))
+    print(_format_3d(teeth.profile.spec.name, report_3d["summary"], meshes))
+    failed = not (report_3d["summary"]["passed"] and meshes["summary"]["passed"])
+    if failed:
+        reasons = [r for r in (report_3d["summary"]["reason"], meshes["summary"]["reason"]) if r]
+        print(f"  3D/mesh check FAILED: {'; '.join(reasons)}", file=sys.stderr)
+    return failed
 
 
 def main(argv: list[str] | None = None) -> int:

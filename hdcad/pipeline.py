@@ -159,6 +159,27 @@ def drive_dimensions(teeth: TeethResult):
     )
 
 
+def wave_generator_curve(teeth: TeethResult, dims):
+    """The pitch curve the cam and bearing are built on: the coning law's δ at the WG centre plane.
+
+    The cup cones from its diaphragm (z = 0), so the WG at the middle of the rim imposes the δ
+    that makes the design section (``check.design_section``) see the spec's δ, times
+    ``wave_generator.radial_deformation_scale``.
+    """
+    from .theory.coning import local_curve, wave_generator_deformation
+
+    spec, params = teeth.profile.spec, teeth.profile.params
+    z_open = dims.cup.cup_length
+    delta = wave_generator_deformation(
+        params.radial_deformation,
+        z_open - dims.cup.face_width,
+        z_open,
+        spec.check.design_section,
+        spec.wave_generator.radial_deformation_scale,
+    )
+    return local_curve(params, delta)
+
+
 def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None) -> dict:
     """Build every solid of the drive and write STEP, STL, 3MF and report.json to out_root/<name>/.
 
@@ -187,10 +208,11 @@ def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None
     params = profile.params
     facts = profile.summary["teeth"]
     dims = drive_dimensions(teeth)
-    build_info: dict = {}
+    wg_curve = wave_generator_curve(teeth, dims)
+    build_info: dict = {"wave_generator_radial_deformation": wg_curve.delta}
     t0 = time.perf_counter()
     parts = build_parts(
-        teeth.fs.outline, teeth.cs.outline, teeth.curve, dims.cup, dims.ring, dims.bearing, dims.wave_generator,
+        teeth.fs.outline, teeth.cs.outline, wg_curve, dims.cup, dims.ring, dims.bearing, dims.wave_generator,
         report=build_info,
     )
     build_s = time.perf_counter() - t0

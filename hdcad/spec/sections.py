@@ -103,11 +103,17 @@ class WaveGeneratorSpec(_Section):
     key_width: Optional[float] = _length("keyway width (rule DIN 6885)")
     key_depth: Optional[float] = _length("keyway groove depth t2, or D-flat depth (rule DIN 6885 / 0.1·bore)")
     bearing: BearingSpec = BearingSpec()
+    radial_deformation_scale: float = Field(
+        default=1.0, ge=0.8, le=1.2,
+        description="the WG's radial deformation / the design δ (1 = as designed); the 3D check deforms "
+        "the FS and builds the WG with δ × this, to study a WG that is too large or too small",
+    )
 
     def cam_overrides(self) -> dict:
         """Overrides for WaveGeneratorDimensions.default_for (bore_type goes as its own argument)."""
         given = self.given()
         given.pop("bore_type", None)
+        given.pop("radial_deformation_scale", None)
         return given
 
 

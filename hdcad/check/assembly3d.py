@@ -1,0 +1,406 @@
+"""3D verification of the assembled drive in its working state, at discrete WG angles.
+
+The model (see :mod:`hdcad.check.deform3d` for the coning law and the vertex map):
+
+- **CS**: the CAD ring as built, static (the CS frame).
+- **FS**: the CAD flexspline (undeformed cup) meshed once with absolute deflection, the cup body
+  trimmed away below the WG bearing and the toothed rim (only the rim region can meet the CS or
+  the bearing), then deformed per WG angle φ with ``Manifold.warp_batch`` by the vectorised map
+  of :class:`~hdcad.check.deform3d.FsVertexMap`: rigid teeth on the deformed pitch curve of the
+  local δ(z) (coning), the rim following the neutral-line normal offset.
+- **WG**: the cam and the bearing races as hdcad builds them (mounted shape: every outline an
+  inward normal offset of r(θ) with the spec's δ, times ``radial_deformation_scale``; no ball
+  grooves, balls or cage: they sit between the races and cannot reach the FS or the CS), turned
+  by −φ (φ is clockwise).
+
+Checks at each WG angle: the volumes FS∩CS (interference), bearing outer race ∩ FS and
+WG (cam, races) ∩ CS. At sections across the face width (:mod:`hdcad.check.sections3d`): the
+exact 2D machinery with the section's own δ(z). A 3D contact proof turns the warped FS by its
+design-section backlash plus a nudge both ways at a few angles: the overlap must then be > 0.
+
+Decisions where the issue is silent:
+
+- The design section comes from ``spec.check.design_section`` (whose default is ``open_end``);
+  :data:`~hdcad.check.deform3d.DEFAULT_DESIGN_SECTION` (middle) only when a spec has no such key.
+- The coning hinge is the diaphragm's outer face, z_d = 0.
+- **Bearing outer race ∩ FS is a press fit, not a failure.** The race carries the FS bore
+  line-to-line where their deformations agree; a rigid (prismatic) race against a coned bore
+  overlaps over the part of its width, and a WG sized for another δ than the coning law gives at
+  the WG plane overlaps by half the difference at the axes. Its volume and radial depth are
+  reported as ``press_fit``; a depth above ``press_fit_warning_mm`` at the WG centre plane is a
+  warning (the WG and the coning law disagree on δ there), not a failure.
+- Failures: FS∩CS volume above tolerance at any angle; WG∩CS above tolerance; at any section a
+  tooth penetration / overlap or a tip clearance below ``check.clearance_min``; no contact at the
+  design section; the 3D contact proof finds no overlap. Loss of contact away from the design
+  section is reported, not failed (coning does that by nature).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..theory.kinematics import PitchCurve
+from .check2d import ARCSEC
+from .deform3d import (
+    DEFAULT_DESIGN_SECTION,
+    SECTIONS,
+    ConingLaw,
+    FsVertexMap,
+    local_curve,
+    section_heights,
+)
+from .manifolds import rotate_z, to_manifold, z_extent
+from .sections3d import SectionAnalysis, ranges
+
+
+@dataclass(frozen=True)
+class Check3DSettings:
+    angles: int = 36
+    """WG angles over a full turn."""
+    design_section: str = DEFAULT_DESIGN_SECTION
+    deflection: float | None = None
+    """Absolute mesh deflection [mm] of the toothed parts; None = module/200 (2 µm at m 0.4)."""
+    angular_deflection: float = 0.1
+    wg_deflection_scale: float = 2.0
+    """WG parts are meshed this much coarser (they are smooth and far from the teeth)."""
+    coning: bool = True
+    z_diaphragm: float = 0.0
+    wg_scale: float = 1.0
+    """The WG's deformation / the spec's δ (wave_generator.radial_deformation_scale)."""
+    fs_body: str = "cup"
+    """'cup': the whole CAD flexspline, trimmed; 'band': only its toothed ring (cheaper, same rim)."""
+    wave_generator: bool = True
+    volume_tolerance_mm3: float | None = None
+    """Overlap below this is numerical contact; None = face width × max(1e-6 mm² (the 2D tolerance),
+    ε²/2) with ε the mesh deflection: chords at the line contacts of touching conjugate flanks
+    overlap by about 0.07-0.17·ε² per mm of face width (measured on paper-1-80 and fdm-m1.25-1-40)."""
+    press_fit_warning_mm: float = 1e-3
+    clearance_min: float | None = None
+    """Smallest allowed FS tip clearance [mm]; None = module/100 (spec.check.clearance_min)."""
+    profile_levels: int = 11
+    """Sections of the face-width scan."""
+    nudge_angles: int = 2
+    nudge_arcsec: float = 20.0
+    """The 3D contact proof turns the FS by its backlash plus this; the overlap must then exceed
+    the tolerance and 10× the un-nudged overlap (20″ ≈ 3 µm at r = 32 mm)."""
+    sections_2d: bool = True
+
+
+def settings_for(spec, angles: int | None = None, **changes) -> Check3DSettings:
+    """Settings from a spec's ``check`` and ``wave_generator`` sections (CLI values override)."""
+    check = getattr(spec, "check", None)
+    n = angles or getattr(check, "angles_3d", None) or Check3DSettings.angles
+    section = getattr(check, "design_section", None) or DEFAULT_DESIGN_SECTION
+    clearance = check.clearance_for(spec.module) if hasattr(check, "clearance_for") else None
+    scale = getattr(getattr(spec, "wave_generator", None), "radial_deformation_scale", None) or 1.0
+    base = Check3DSettings(angles=int(n), design_section=section, clearance_min=clearance, wg_scale=float(scale))
+    return dataclasses.replace(base, **changes)
+
+
+class Assembly3D:
+    """The meshes of the assembled drive and their working state at any WG angle.
+
+    Args:
+        teeth: a :class:`hdcad.pipeline.TeethResult`.
+        dims: the :class:`hdcad.design.parts.DriveDimensions` the parts are built with.
+        settings: :class:`Check3DSettings`.
+    """
+
+    def __init__(self, teeth, dims, settings: Check3DSettings = Check3DSettings()):
+        from ..cad.tessellate import tessellate  # the CAD layer builds and meshes; we only read meshes
+
+        if settings.design_section not in SECTIONS:
+            raise ValueError(f"design_section must be one of {SECTIONS}")
+        self.teeth, self.dims, self.settings = teeth, dims, settings
+        params = self.params = teeth.profile.params
+        cup = dims.cup
+        self.z_open = cup.cup_length
+        self.z_rim = cup.cup_length - cup.face_width
+        self.z_wg = cup.cup_length - 0.5 * cup.face_width
+        self.heights = section_heights(self.z_rim, self.z_open)
+        self.coning = ConingLaw(params.radial_deformation, settings.z_diaphragm,
+                                self.heights[settings.design_section], settings.wg_scale, settings.coning)
+        self.face_width = cup.face_width
+        self.seconds = {}
+        t0 = time.perf_counter()
+        solids = self._build_solids()
+        self.seconds["build"] = time.perf_counter() - t0
+        lin = settings.deflection if settings.deflection is not None else params.module / 200.0
+        self.deflection = lin
+        self.tolerance = (settings.volume_tolerance_mm3 if settings.volume_tolerance_mm3 is not None
+                          else cup.face_width * max(1e-6, 0.5 * lin * lin))
+        t0 = time.perf_counter()
+        meshes = {}
+        for name, solid in solids.items():
+            scale = settings.wg_deflection_scale if name not in ("flexspline", "circular_spline") else 1.0
+            meshes[name] = tessellate(solid, lin * scale, settings.angular_deflection)
+        self.seconds["tessellate"] = time.perf_counter() - t0
+        self.meshes = meshes
+        """{part: (V, F)} of the undeformed parts as meshed (for mesh checks)."""
+        self.triangles = {name: int(F.shape[0]) for name, (V, F) in meshes.items()}
+        t0 = time.perf_counter()
+        self.cs = to_manifold(*meshes["circular_spline"], "circular spline")
+        fs = to_manifold(*meshes["flexspline"], "flexspline")
+        z_lo = self.z_rim
+        if "bearing_outer_race" in meshes:
+            z_lo = min(z_lo, self.z_wg - 0.5 * dims.bearing.width)
+        z_cut = z_lo - 0.5
+        if settings.fs_body == "cup" and z_cut > 0.0:
+            fs = fs.trim_by_plane((0.0, 0.0, 1.0), z_cut)
+        self.fs0 = fs
+        fs_mesh = fs.to_mesh64()
+        self.triangles["flexspline_trimmed"] = int(np.asarray(fs_mesh.tri_verts).shape[0])
+        self._fs_vertices = np.asarray(fs_mesh.vert_properties)[:, :3].astype(float)
+        self._root_radius = 0.5 * teeth.profile.summary["teeth"]["fs_root_diameter"]
+        self.fs_map = FsVertexMap(params, self.coning, self._root_radius, self._fs_vertices)
+        self.wg = {name: to_manifold(V, F, name.replace("_", " "))
+                   for name, (V, F) in meshes.items() if name not in ("flexspline", "circular_spline")}
+        # WG ∩ CS is zero by radii when every WG vertex is inside the CS's innermost vertex
+        r_wg = max((float(np.hypot(V[:, 0], V[:, 1]).max()) for name, (V, F) in meshes.items()
+                    if name not in ("flexspline", "circular_spline")), default=0.0)
+        V_cs = meshes["circular_spline"][0]
+        self.wg_cs_radial_gap = float(np.hypot(V_cs[:, 0], V_cs[:, 1]).min()) - r_wg
+        self._wg_inside_cs = self.wg_cs_radial_gap > 0.0
+        self.seconds["prepare"] = time.perf_counter() - t0
+
+    # ---- solids, through the CAD layer ----
+    def _build_solids(self) -> dict:
+        from ..cad.circular_spline import circular_spline
+        from ..cad.flexspline import flexspline
+        from ..cad.rings import FIT_TOLERANCE, fit_pitch, toothed_ring
+        from ..cad.wave_generator import bearing_parts, cam
+
+        teeth, dims, s = self.teeth, self.dims, self.settings
+        cup = dims.cup
+        fs_pitch = fit_pitch(teeth.fs.outline, FIT_TOLERANCE)
+        cs_pitch = fit_pitch(teeth.cs.outline, FIT_TOLERANCE)
+        if s.fs_body == "band":
+            fs = toothed_ring(teeth.fs.outline, cup.face_width, 0.5 * cup.inner_diameter, self.z_rim,
+                              FIT_TOLERANCE, fs_pitch)
+        else:
+            fs = flexspline(teeth.fs.outline, cup, FIT_TOLERANCE, fs_pitch)
+        solids = {"flexspline": fs,
+                  "circular_spline": circular_spline(teeth.cs.outline, dims.ring, self.z_rim, FIT_TOLERANCE, cs_pitch)}
+        if s.wave_generator:
+            curve = self.wg_curve
+            solids["wave_generator_cam"] = cam(curve, cup.inner_diameter, dims.bearing, dims.wave_generator, self.z_wg)
+            bearing = dataclasses.replace(dims.bearing, cage=False)
+            races = bearing_parts(curve, cup.inner_diameter, bearing, self.z_wg, grooves=False)
+            solids["bearing_outer_race"] = races["bearing_outer_race"]
+            solids["bearing_inner_race"] = races["bearing_inner_race"]
+        return solids
+
+    @property
+    def wg_curve(self) -> PitchCurve:
+        """The pitch curve the WG is built on: δ of the coning law at the WG centre plane (so the
+        design section gets the spec's δ × radial_deformation_scale), as ``hdcad build`` builds it."""
+        return local_curve(self.params, float(self.coning.delta_at(self.z_wg)))
+
+    # ---- working state ----
+    def fs_at(self, phi: float, rotation: float = 0.0):
+        """The warped FS at WG angle φ [rad], turned rigidly by ``rotation`` [rad] (CCW) about Z."""
+        def warp(V):
+            if V.shape != self._fs_vertices.shape or not np.array_equal(V, self._fs_vertices):
+                self._fs_vertices = np.array(V, dtype=float)  # manifold3d reordered: map these
+                self.fs_map = FsVertexMap(self.params, self.coning, self._root_radius, self._fs_vertices)
+            return self.fs_map(phi)
+
+        fs = self.fs0.warp_batch(warp)
+        return rotate_z(fs, rotation) if rotation else fs
+
+    def wg_at(self, phi: float) -> dict:
+        return {name: rotate_z(m, -phi) for name, m in self.wg.items()}
+
+    # ---- press fit of the bearing outer race in the FS bore (analytic, WG frame) ----
+    def press_fit_depth(self, levels: int = 9) -> dict:
+        """Radial overlap of the race's outer surface and the FS bore across the bearing width [mm]."""
+        from ..design.parts import bearing_offsets, offset_pitch_curve
+
+        dims = self.dims
+        base = bearing_offsets(self.params.fs_pitch_diameter, dims.cup.inner_diameter, dims.bearing)["outer_race_outer"]
+        theta = np.linspace(0.0, 2 * math.pi, 2881)
+        race = offset_pitch_curve(self.wg_curve, base, theta)
+        a_race = np.unwrap(np.arctan2(-race[:, 0], race[:, 1]))
+        r_race = np.hypot(race[:, 0], race[:, 1])
+        zs = np.linspace(self.z_wg - 0.5 * dims.bearing.width, self.z_wg + 0.5 * dims.bearing.width, levels)
+        depth = []
+        for z in zs:
+            bore = offset_pitch_curve(local_curve(self.params, float(self.coning.delta_at(z))), base, theta)
+            a_b = np.unwrap(np.arctan2(-bore[:, 0], bore[:, 1]))
+            r_b = np.interp(a_race, a_b, np.hypot(bore[:, 0], bore[:, 1]), period=2 * math.pi)
+            depth.append(float(np.max(r_race - r_b)))
+        centre = depth[levels // 2]
+        return {"z_mm": [float(z) for z in zs], "depth_mm": depth, "max_depth_mm": max(max(depth), 0.0),
+                "depth_at_wg_centre_mm": centre}
+
+    # ---- the check ----
+    def run(self, sections: SectionAnalysis | None = None) -> dict:
+        s = self.settings
+        phis = np.linspace(0.0, 2 * math.pi, s.angles, endpoint=False)
+        n = s.angles
+        fs_cs, race_fs, wg_cs = np.zeros(n), np.zeros(n), np.zeros(n)
+        fs_cs_z: list = [None] * n
+        t0 = time.perf_counter()
+        for j, phi in enumerate(phis):
+            fs = self.fs_at(phi)
+            inter = fs ^ self.cs
+            fs_cs[j] = inter.volume()
+            if fs_cs[j] > self.tolerance:
+                fs_cs_z[j] = z_extent(inter)
+            if self.wg:
+                wg = self.wg_at(phi)
+                race_fs[j] = (wg["bearing_outer_race"] ^ fs).volume()
+                if not self._wg_inside_cs:
+                    wg_cs[j] = sum((m ^ self.cs).volume() for m in wg.values())
+        self.seconds["angles"] = time.perf_counter() - t0
+        design = None
+        section_rows, profile = {}, []
+        if sections is not None:
+            t0 = time.perf_counter()
+            for name in SECTIONS:
+                row = sections.full(name, self.heights[name])
+                row["state"] = sections.state(row)
+                row["design"] = name == s.design_section
+                section_rows[name] = row
+            design = section_rows[s.design_section]
+            zs = np.linspace(self.z_rim, self.z_open, max(s.profile_levels, 2))
+            for z in zs:
+                row = sections.scan(float(z))
+                row["state"] = sections.state(row)
+                profile.append(row)
+            self.seconds["sections_2d"] = time.perf_counter() - t0
+        nudges = self._nudges(phis, design, fs_cs) if design is not None else []
+        press = self.press_fit_depth() if self.wg else None
+        return self._report(phis, fs_cs, fs_cs_z, race_fs, wg_cs, section_rows, profile, nudges, press)
+
+    def _nudges(self, phis, design, fs_cs) -> list[dict]:
+        s = self.settings
+        out = []
+        backlash = design["backlash_arcsec"]
+        for j in np.linspace(0, len(phis) - 1, min(s.nudge_angles, len(phis))).astype(int):
+            ccw, cw = backlash[j]
+            row = {"wg_angle_deg": math.degrees(phis[j]), "needed_mm3": max(self.tolerance, 10.0 * float(fs_cs[j]))}
+            for name, play, sign in (("ccw", ccw, +1), ("cw", cw, -1)):
+                if play is None:
+                    row[f"overlap_{name}_mm3"] = None
+                    continue
+                turn = sign * (max(play, 0.0) + s.nudge_arcsec) * ARCSEC
+                row[f"overlap_{name}_mm3"] = float((self.fs_at(phis[j], turn) ^ self.cs).volume())
+            out.append(row)
+        return out
+
+    def _report(self, phis, fs_cs, fs_cs_z, race_fs, wg_cs, sections, profile, nudges, press) -> dict:
+        s = self.settings
+        tol = self.tolerance
+        reasons, warnings = [], []
+        deg = [math.degrees(p) for p in phis]
+        if fs_cs.max() > tol:
+            j = int(fs_cs.argmax())
+            z0, z1 = fs_cs_z[j] or (float("nan"), float("nan"))
+            reasons.append(f"3D: the FS interferes with the CS: {fs_cs.max():.4g} mm³ at WG angle {deg[j]:.1f}° "
+                           f"(z {z0:.2f}..{z1:.2f} mm; rim {self.z_rim:.2f}..{self.z_open:.2f} mm)")
+        if self.wg and wg_cs.max() > tol:
+            j = int(wg_cs.argmax())
+            reasons.append(f"3D: the wave generator meets the CS: {wg_cs.max():.4g} mm³ at WG angle {deg[j]:.1f}°")
+        for name, row in sections.items():
+            where = (f"at the {name.replace('_', ' ')} section (z = {row['z_mm']:.2f} mm, δ(z) = {row['delta_mm']:.4f} mm, "
+                     f"design section {s.design_section})")
+            coning = "" if row["design"] else ": coning moves the mesh away from the design section"
+            if row["state"] == "interferes":
+                reasons.append(f"{where}: the FS interferes with the CS (penetration {row['penetration_mm'] * 1000:.2f} µm, "
+                               f"overlap {row['max_overlap_area_mm2']:.4g} mm²){coning}")
+            elif row["state"] == "tight":
+                reasons.append(f"{where}: too little clearance: the FS tip clears the CS by "
+                               f"{row['tip_clearance_mm'] * 1000:.2f} µm < {self._clearance_min() * 1000:.2f} µm{coning}")
+            elif row["state"] == "no_contact" and row["design"]:
+                reasons.append(f"{where}: the FS makes no contact (play {min(row['max_backlash_arcsec'], 1e9):.1f} arcsec "
+                               f"> {60.0:g} arcsec)")
+        if sections:
+            design = sections[s.design_section]
+            if design["state"] == "ok" and fs_cs.max() <= tol:
+                unproven = [r for r in nudges if any(v is not None and v <= r["needed_mm3"]
+                                                      for k, v in r.items() if k.startswith("overlap"))]
+                if unproven:
+                    reasons.append(f"3D: turning the FS past its design-section backlash made no overlap at "
+                                   f"{len(unproven)} angle(s) (contact not proven in 3D)")
+        if press is not None and abs(press["depth_at_wg_centre_mm"]) > s.press_fit_warning_mm:
+            d_wg = float(self.coning.delta_at(self.z_wg))
+            warnings.append(
+                f"the WG is built for δ = {self.settings.wg_scale * self.params.radial_deformation:.4f} mm but the coning law "
+                f"(design section {s.design_section}) gives δ(z_WG = {self.z_wg:.2f} mm) = {d_wg:.4f} mm: the bearing "
+                f"presses the FS bore {press['depth_at_wg_centre_mm'] * 1000:.1f} µm at its centre plane")
+        states = [r["state"] for r in profile]
+        zs = [r["z_mm"] for r in profile]
+        along = {state: ranges(zs, [x == state for x in states]) for state in ("interferes", "tight", "no_contact")}
+        if sections:
+            design = sections[s.design_section]
+            if design["tip_clearance_mm"] < self._clearance_min():
+                warnings.append(f"at the design section the FS tip clears the CS root by only "
+                                f"{design['tip_clearance_mm'] * 1000:.1f} µm < check.clearance_min "
+                                f"{self._clearance_min() * 1000:.1f} µm (flexspline.tip_margin is measured radially "
+                                f"from the tip limit)")
+        for name, row in sections.items():
+            if row["state"] == "no_contact" and not row["design"]:
+                warnings.append(f"the teeth lose contact at the {name.replace('_', ' ')} section "
+                                f"(δ(z) = {row['delta_mm']:.4f} mm, play {min(row['max_backlash_arcsec'], 1e9):.1f} arcsec)")
+        for row in sections.values():  # keep the report short: per-angle lists only for the design section
+            if not row["design"]:
+                row.pop("overlap_area_mm2", None)
+                row.pop("backlash_arcsec", None)
+        max_fs_cs = float(fs_cs.max())
+        summary = {
+            "angles": s.angles,
+            "design_section": s.design_section,
+            "design_section_z_mm": self.heights[s.design_section],
+            "coning": s.coning,
+            "delta_at_sections_mm": {k: float(self.coning.delta_at(z)) for k, z in self.heights.items()},
+            "wg_deformation_scale": s.wg_scale,
+            "volume_tolerance_mm3": tol,
+            "mesh_deflection_mm": self.deflection,
+            "clearance_min_mm": self._clearance_min(),
+            "max_fs_cs_volume_mm3": max_fs_cs,
+            "max_wg_cs_volume_mm3": float(wg_cs.max()) if self.wg else None,
+            "wg_cs_radial_gap_mm": self.wg_cs_radial_gap if self.wg else None,
+            "press_fit": None if press is None else {
+                "max_volume_mm3": float(race_fs.max()),
+                "max_depth_mm": press["max_depth_mm"],
+                "depth_at_wg_centre_mm": press["depth_at_wg_centre_mm"],
+            },
+            "sections": {k: {key: v for key, v in row.items() if key not in ("overlap_area_mm2", "backlash_arcsec")}
+                         for k, row in sections.items()},
+            "along_face_width": along,
+            "triangles": self.triangles,
+            "seconds": dict(self.seconds),
+            "warnings": warnings,
+            "passed": not reasons,
+            "reason": "; ".join(reasons) if reasons else None,
+        }
+        return {
+            "wg_angle_deg": deg,
+            "fs_cs_volume_mm3": [float(v) for v in fs_cs],
+            "race_fs_volume_mm3": [float(v) for v in race_fs] if self.wg else None,
+            "wg_cs_volume_mm3": [float(v) for v in wg_cs] if self.wg else None,
+            "sections": sections,
+            "face_width_profile": profile,
+            "nudge": nudges,
+            "summary": summary,
+        }
+
+    def _clearance_min(self) -> float:
+        return self.settings.clearance_min if self.settings.clearance_min is not None else self.params.module / 100.0
+
+
+def run_check_3d(teeth, dims, settings: Check3DSettings) -> dict:
+    """Build the meshes, run the 3D check and the section checks; the report (see :class:`Assembly3D`)."""
+    t0 = time.perf_counter()
+    asm = Assembly3D(teeth, dims, settings)
+    clearance = settings.clearance_min if settings.clearance_min is not None else teeth.profile.params.module / 100.0
+    sections = SectionAnalysis(teeth, asm.coning, settings.angles, clearance) if settings.sections_2d else None
+    report = asm.run(sections)
+    report["summary"]["seconds"]["total"] = time.perf_counter() - t0
+    return report

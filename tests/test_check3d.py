@@ -1,0 +1,153 @@
+"""The 3D check of the assembled drive: vertex map, coning, agreement with 2D, bad specs, CLI."""
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from hdcad.check.assembly3d import Assembly3D, settings_for
+from hdcad.check.check2d import CheckSettings, MeshingCheck2D
+from hdcad.check.deform3d import ConingLaw, FsVertexMap, local_curve
+from hdcad.check.meshcheck import check_arrays, check_mesh
+from hdcad.pipeline import build_teeth, check_3d, drive_dimensions, solve_profile
+from hdcad.theory.meshing import deformed_fs_outline
+
+BAD = Path(__file__).parent / "bad_3d"
+
+
+@pytest.fixture(scope="module")
+def teeth():
+    return build_teeth(solve_profile(None))
+
+
+def test_coning_law_holds_the_spec_delta_at_the_design_section(teeth):
+    delta = teeth.profile.params.radial_deformation
+    law = ConingLaw(delta, 0.0, 44.95)
+    assert law.delta_at(44.95) == pytest.approx(delta)
+    assert law.delta_at(0.0) == 0.0
+    assert law.delta_at(49.6) == pytest.approx(delta * 49.6 / 44.95)
+    assert ConingLaw(delta, 0.0, 44.95, scale=1.05, enabled=False).delta_at(10.0) == pytest.approx(1.05 * delta)
+    assert local_curve(teeth.profile.params, delta).delta == pytest.approx(delta)
+
+
+def test_vertex_map_places_teeth_like_the_2d_meshing(teeth):
+    """The 3D map of the undeformed tooth ring equals hdcad.theory.meshing's placement, point by point."""
+    params, fs = teeth.profile.params, teeth.fs
+    pts = fs.tooth_frame[:-1] + [0.0, 0.5 * params.fs_pitch_diameter]
+    turn = 2 * math.pi * np.arange(params.fs_tooth_count) / params.fs_tooth_count
+    c, s = np.cos(turn)[:, None], np.sin(turn)[:, None]
+    x, y = pts[:, 0] * c - pts[:, 1] * s, pts[:, 0] * s + pts[:, 1] * c
+    V = np.column_stack([x.ravel(), y.ravel(), np.full(x.size, 40.0)])
+    root = 0.5 * teeth.profile.summary["teeth"]["fs_root_diameter"]
+    fmap = FsVertexMap(params, ConingLaw(params.radial_deformation, 0.0, 40.0), root, V)
+    # the first point of a pitch lies on the boundary with the previous tooth: it may be carried by
+    # either rigid tooth (a seam of ~1 µm on the root land, far from the contact)
+    inner = np.tile(np.arange(len(pts)) > 0, params.fs_tooth_count)
+    for phi in (0.0, 0.37, 2.5):
+        ref = deformed_fs_outline(teeth.curve, fs, phi)
+        err = np.hypot(*(fmap(phi)[:, :2] - ref).T)
+        assert err[inner].max() < 1e-9
+        assert err.max() < 2e-3
+
+
+def _overlap_2d(teeth, delta, phi, face_width):
+    curve = local_curve(teeth.profile.params, delta)
+    check = MeshingCheck2D(curve, teeth.fs, teeth.cs, CheckSettings(angles=4, flank_points=101, arc_points=15))
+    return check.overlap_area(phi) * face_width
+
+
+def test_3d_volume_agrees_with_2d_area_times_face_width(teeth):
+    """Interfering case (WG 5 % too large, no coning): FS∩CS volume = 2D overlap area × face width."""
+    dims = drive_dimensions(teeth)
+    s = settings_for(teeth.profile.spec, 4, coning=False, wg_scale=1.05, fs_body="band", wave_generator=False,
+                     sections_2d=False, deflection=0.0005)
+    asm = Assembly3D(teeth, dims, s)
+    delta = 1.05 * teeth.profile.params.radial_deformation
+    for phi in (0.0, 0.9):
+        v3 = (asm.fs_at(phi) ^ asm.cs).volume()
+        v2 = _overlap_2d(teeth, delta, phi, dims.cup.face_width)
+        assert v3 > 1.0
+        assert v3 == pytest.approx(v2, rel=0.01)
+
+
+def test_coned_3d_volume_agrees_with_the_section_integral(teeth):
+    """With coning the 3D volume is the integral of the sections' 2D overlap areas over the face width."""
+    dims = drive_dimensions(teeth)
+    s = settings_for(teeth.profile.spec, 4, wg_scale=1.05, fs_body="band", wave_generator=False, sections_2d=False)
+    asm = Assembly3D(teeth, dims, s)
+    zs = np.linspace(asm.z_rim, asm.z_open, 9)
+    areas = [_overlap_2d(teeth, float(asm.coning.delta_at(z)), 0.0, 1.0) for z in zs]
+    h = zs[1] - zs[0]
+    integral = h / 3 * (areas[0] + areas[-1] + 4 * sum(areas[1:-1:2]) + 2 * sum(areas[2:-1:2]))
+    v3 = (asm.fs_at(0.0) ^ asm.cs).volume()
+    assert areas[0] == 0.0 and areas[-1] > 0.0  # coning: interference only towards the open end
+    assert v3 == pytest.approx(integral, rel=0.03)
+
+
+@pytest.mark.parametrize("name, expected", [
+    ("tip-too-high", ["open end", "interferes"]),
+    ("wg-too-large", ["interferes", "3D: the FS interferes with the CS"]),
+    ("wg-too-small", ["open end", "no contact"]),
+    ("open-end-coning", ["open end", "coning", "interferes"]),
+])
+def test_bad_3d_specs_fail_with_their_reason(name, expected):
+    teeth = build_teeth(solve_profile(BAD / f"{name}.yaml"))
+    report = check_3d(teeth, 12, fs_body="band", deflection=teeth.profile.params.module / 100.0)
+    s = report["summary"]
+    assert not s["passed"]
+    for text in expected:
+        assert text in s["reason"], s["reason"]
+
+
+def test_check_3d_cli_on_the_paper_design():
+    """`hdcad check --3d --json`: zero FS∩CS volume at all 36 angles; design section in contact, stated elsewhere."""
+    proc = subprocess.run([sys.executable, "-m", "hdcad", "check", "--angles", "36", "--3d", "--json"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr + proc.stdout[-2000:]
+    data = json.loads(proc.stdout)
+    r3 = data["check_3d"]
+    s = r3["summary"]
+    assert s["passed"] and s["design_section"] == "open_end"
+    assert len(r3["fs_cs_volume_mm3"]) == 36
+    assert max(r3["fs_cs_volume_mm3"]) <= s["volume_tolerance_mm3"]
+    assert s["max_wg_cs_volume_mm3"] == 0.0
+    assert s["sections"]["open_end"]["state"] == "ok"
+    assert {row["state"] for row in s["sections"].values()} <= {"ok", "no_contact"}
+    assert s["press_fit"]["max_depth_mm"] > 0.0  # a rigid race against a coned bore
+    for row in r3["nudge"]:  # contact proven in 3D
+        assert row["overlap_ccw_mm3"] > row["needed_mm3"] and row["overlap_cw_mm3"] > row["needed_mm3"]
+    # the 3D check's design section is the 2D check at the same δ
+    assert s["sections"]["open_end"]["passed_2d"] is data["check_2d"]["summary"]["passed"]
+
+
+def test_mesh_checks():
+    box = trimesh.creation.box((1, 2, 3))
+    assert check_arrays(box.vertices, box.faces, "cam")["passed"]
+    holed = trimesh.Trimesh(box.vertices, box.faces[1:], process=False)
+    r = check_mesh(holed, "cam")
+    assert not r["passed"] and "not watertight" in r["reason"]
+    two = trimesh.util.concatenate([box, box.copy().apply_translation((5, 0, 0))])
+    r = check_mesh(two, "cam")
+    assert not r["passed"] and "2 bodies" in r["reason"]
+    balls = trimesh.util.concatenate([trimesh.creation.icosphere(), trimesh.creation.icosphere().apply_translation((3, 0, 0))])
+    r = check_mesh(balls, "bearing_balls")
+    assert r["passed"] and r["bodies"] == 2
+
+
+def test_build_check_writes_3d_and_mesh_results(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "hdcad", "build", "-o", str(tmp_path), "--check", "--angles-3d", "12"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr + proc.stdout[-2000:]
+    report = json.loads((tmp_path / "paper-1-80" / "report.json").read_text())
+    checks = report["checks"]
+    assert checks["check_2d"]["passed"] and checks["check_3d"]["passed"]
+    meshes = checks["meshes"]
+    assert meshes["summary"]["passed"]
+    assert meshes["parts"]["bearing_balls"]["bodies"] > 1
+    assert all(p["watertight"] for n, p in meshes["parts"].items() if n != "bearing_balls")
+    assert "3D check over 12 WG angles" in proc.stdout
