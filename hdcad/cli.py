@@ -45,7 +45,8 @@ def _build_parser() -> argparse.ArgumentParser:
     plot.set_defaults(handler=_cmd_plot)
 
     build = sub.add_parser("build", help="build the solids and write STEP, STL, 3MF and report.json")
-    _add_spec_argument(build)
+    build.add_argument("specs", nargs="*", metavar="SPEC",
+                       help="YAML specs, each to its own folder (default: the embedded paper-1-80 design)")
     build.add_argument("-o", "--output", default="outputs", help="output folder (default: outputs/)")
     build.add_argument("--check", action="store_true",
                        help="run the 2D check, the 3D check and the STL mesh checks (exit 1 if any fails)")
@@ -218,14 +219,30 @@ def _cmd_plot(args) -> int:
 
 
 def _cmd_build(args) -> int:
-    from .pipeline import build_outputs, build_teeth, check_2d, solve_profile
-
+    """Build each spec in turn; one that fails is reported and does not stop the others."""
     output = Path(args.output)
     if output.exists() and not output.is_dir():
         from .errors import SpecError
 
         raise SpecError("is a file, not a folder", key="--output", value=str(output))
-    teeth = build_teeth(solve_profile(args.spec))
+    specs = args.specs or [None]
+    if len(specs) == 1:
+        return _build_one(specs[0], output, args)
+    worst = 0
+    for spec in specs:
+        try:
+            code = _build_one(spec, output, args)
+        except HdcadError as err:
+            print(f"hdcad build: error: {err}", file=sys.stderr)
+            code = err.exit_code
+        worst = max(worst, code)
+    return worst
+
+
+def _build_one(spec, output: Path, args) -> int:
+    from .pipeline import build_outputs, build_teeth, check_2d, solve_profile
+
+    teeth = build_teeth(solve_profile(spec))
     check_report = check_2d(teeth) if args.check else None
     report = build_outputs(teeth, output, check_report)
     folder = output / teeth.profile.spec.name

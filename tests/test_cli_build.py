@@ -87,3 +87,16 @@ def test_spec_part_values_reach_the_parts():
 def test_a_rim_too_thin_is_refused():
     with pytest.raises(SpecError, match="rim"):
         drive_dimensions(build_teeth(solve_profile(spec=_spec(rim_thickness=0.05))))
+
+
+def test_several_specs_each_failure_reported_and_the_rest_go_on(tmp_path):
+    first, second = tmp_path / "first.yaml", tmp_path / "second.yaml"
+    first.write_text("name: [unclosed\n")
+    second.write_text(preset_text().replace("tooth_count: 162", "tooth_count: 163"))
+    out = tmp_path / "out"
+    proc = hdcad("build", str(first), str(second), "-o", str(out))
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 2 and str(first) in lines[0] and str(second) in lines[1]
+    assert "Traceback" not in proc.stderr
+    assert not out.exists() or not any(out.iterdir())
