@@ -206,7 +206,6 @@ def build_outputs(teeth: TeethResult, out_root, check_report: dict | None = None
 
     profile = teeth.profile
     params = profile.params
-    facts = profile.summary["teeth"]
     dims = drive_dimensions(teeth)
     wg_curve = wave_generator_curve(teeth, dims)
     build_info: dict = {"wave_generator_radial_deformation": wg_curve.delta}

@@ -12,7 +12,8 @@ import trimesh
 
 from hdcad.check.assembly3d import Assembly3D, settings_for
 from hdcad.check.check2d import CheckSettings, MeshingCheck2D
-from hdcad.check.deform3d import ConingLaw, FsVertexMap, local_curve
+from hdcad.check.deform3d import FsVertexMap
+from hdcad.theory.coning import ConingLaw, local_curve
 from hdcad.check.meshcheck import check_arrays, check_mesh
 from hdcad.pipeline import build_teeth, check_3d, drive_dimensions, solve_profile
 from hdcad.theory.meshing import deformed_fs_outline

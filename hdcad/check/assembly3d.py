@@ -46,14 +46,8 @@ import numpy as np
 
 from ..theory.kinematics import PitchCurve
 from .check2d import ARCSEC
-from .deform3d import (
-    DEFAULT_DESIGN_SECTION,
-    SECTIONS,
-    ConingLaw,
-    FsVertexMap,
-    local_curve,
-    section_heights,
-)
+from ..theory.coning import DEFAULT_DESIGN_SECTION, SECTIONS, ConingLaw, local_curve, section_heights
+from .deform3d import FsVertexMap
 from .manifolds import rotate_z, to_manifold, z_extent
 from .sections3d import SectionAnalysis, ranges
 

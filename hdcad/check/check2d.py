@@ -244,6 +244,7 @@ class MeshingCheck2D:
 
 
 def _densify(polyline: np.ndarray, spacing: float) -> np.ndarray:
+    """Points along a polyline at most ``spacing`` apart (the vertices included, the last excluded)."""
     seg = np.diff(polyline, axis=0)
     n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / spacing).astype(int), 1)
     t = np.concatenate([np.arange(k) / k for k in n])

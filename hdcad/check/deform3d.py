@@ -35,14 +35,7 @@ import math
 
 import numpy as np
 
-from ..theory.coning import (  # noqa: F401  (re-exported: the coning law is pure theory)
-    DEFAULT_DESIGN_SECTION,
-    SECTIONS,
-    ConingLaw,
-    local_curve,
-    local_parameters,
-    section_heights,
-)
+from ..theory.coning import ConingLaw, local_curve
 from ..theory.parameters import ProfileParameters
 
 

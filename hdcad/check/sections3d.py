@@ -25,20 +25,14 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..theory.coning import ConingLaw, local_curve
 from ..theory.meshing import cs_inner_outline, tooth_margins
 from ..theory.tooth import circumferential_margin, place_points, polar_angle
-from .check2d import ARCSEC, CheckSettings, MeshingCheck2D
-from .deform3d import ConingLaw, local_curve
+from .check2d import ARCSEC, CheckSettings, MeshingCheck2D, _densify
 
 TOOTH_STATES = 2881
 """Tooth states φ' over one WG turn for the per-tooth sweeps (0.125° apart)."""
 
-
-def _densify(polyline: np.ndarray, spacing: float) -> np.ndarray:
-    seg = np.diff(polyline, axis=0)
-    n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / spacing).astype(int), 1)
-    t = np.concatenate([np.arange(k) / k for k in n])
-    return np.repeat(polyline[:-1], n, axis=0) + t[:, None] * np.repeat(seg, n, axis=0)
 
 
 class SectionAnalysis:
@@ -140,7 +134,7 @@ class SectionAnalysis:
 
 def ranges(zs, flags) -> list[list[float]]:
     """[z_start, z_end] runs where flags hold (zs increasing)."""
-    out, start = [], None
+    out, start, prev = [], None, None
     for z, f in zip(zs, flags):
         if f and start is None:
             start = z

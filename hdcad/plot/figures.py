@@ -41,9 +41,9 @@ def _cs_local(cs: CsTooth, pitches=(-1, 0, 1)):
 def _centrode_axes(ax_cs, ax_tooth, params: ProfileParameters, label: str):
     curve = PitchCurve(params)
     try:
-        lo, hi = central_branch(curve)
+        _, hi = central_branch(curve)
     except NoConjugateFlankError:
-        lo, hi = -0.5 * math.pi, 0.5 * math.pi
+        hi = 0.5 * math.pi
     # the part of the centrodes that matters: around the engagement, well before P runs off
     span = min(0.6 * hi, math.radians(40.0))
     theta = np.linspace(-span, span, 1201)
