@@ -72,7 +72,8 @@ def build_parts(fs_outline, cs_outline, curve, cup: CupDimensions, ring: CsRingD
     parts["flexspline"] = timed("flexspline", lambda: flexspline(fs_outline, cup, tolerance, fs_pitch))
     z_rim = cup.cup_length - cup.face_width
     parts["circular_spline"] = timed("circular_spline",
-                                     lambda: circular_spline(cs_outline, ring, z_rim, tolerance, cs_pitch))
+                                     lambda: circular_spline(cs_outline, ring, z_rim, tolerance, cs_pitch,
+                                                             validate=not check))
     z_mid = cup.cup_length - 0.5 * cup.face_width
     parts["wave_generator_cam"] = timed("wave_generator_cam",
                                         lambda: cam(curve, cup.inner_diameter, bearing, wg, z_mid))
@@ -96,7 +97,9 @@ def assembly(parts: dict[str, bd.Shape], label: str = "harmonic_drive") -> bd.Co
     """A Compound whose children are the labelled, coloured parts (for the assembly STEP)."""
     children = []
     for name, shape in parts.items():
-        child = shape if isinstance(shape, bd.Compound) else bd.Compound([shape])
+        # a new wrapper, never the part itself: adopting the part as a child would re-parent it,
+        # after which writing the part on its own fails (build123d export_step)
+        child = bd.Compound(shape.wrapped) if isinstance(shape, bd.Compound) else bd.Compound([shape])
         child.label = name
         child.color = shape.color or bd.Color(*PART_COLOURS.get(name, (0.7, 0.7, 0.7)))
         children.append(child)
