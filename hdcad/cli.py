@@ -12,6 +12,7 @@ from pathlib import Path
 
 from . import __version__
 from .errors import HdcadError
+from .fileio import write_text_atomic
 
 
 def _add_spec_argument(parser: argparse.ArgumentParser) -> None:
@@ -56,13 +57,6 @@ def _build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    """Write a file in one step: a temp file beside it, then a rename."""
-    from .fileio import write_text_atomic
-
-    write_text_atomic(path, text)
-
-
 def _cmd_profile(args) -> int:
     from .pipeline import build_teeth, solve_profile
     from .report import flank_csv, format_summary
@@ -70,7 +64,7 @@ def _cmd_profile(args) -> int:
     result = solve_profile(args.spec)
     build_teeth(result)  # adds the whole-tooth facts and warnings to the summary
     if args.csv:
-        _write_atomic(Path(args.csv), flank_csv(result.flanks))
+        write_text_atomic(Path(args.csv), flank_csv(result.flanks))
     if args.json:
         print(json.dumps(result.summary, indent=2))
     elif not args.csv:
@@ -107,7 +101,7 @@ def _cmd_schema(args) -> int:
 
     text = schema_text()
     if args.output:
-        _write_atomic(Path(args.output), text)
+        write_text_atomic(Path(args.output), text)
     else:
         sys.stdout.write(text)
     return 0

@@ -62,10 +62,6 @@ class TeethResult:
     curve: object
 
 
-def _fs_option(spec: DriveSpec, key: str, default):
-    return getattr(spec.flexspline, key, default) if getattr(spec.flexspline, key, None) is not None else default
-
-
 def build_teeth(profile: ProfileResult) -> TeethResult:
     """Whole FS and CS teeth for a solved profile; adds the tooth facts and warnings to its summary.
 
@@ -77,17 +73,16 @@ def build_teeth(profile: ProfileResult) -> TeethResult:
 
     spec, params = profile.spec, profile.params
     try:
-        cs_fillet = getattr(spec.circular_spline, "root_fillet_radius", None)
-        cs = cs_tooth(params, cs_fillet)
-        if _fs_option(spec, "tooth_profile", "conjugate") == "involute":
+        cs = cs_tooth(params)
+        fs_spec = spec.flexspline
+        if fs_spec.tooth_profile == "involute":
             fs = involute_fs_tooth(params)
         else:
             fs = fs_tooth(
                 params,
-                tip_height=_fs_option(spec, "tip_height", None),
-                tip_margin=_fs_option(spec, "tip_margin", 0.02),
-                fillet_radius=_fs_option(spec, "root_fillet_radius", None),
-                cs_fillet_radius=cs_fillet,
+                tip_height=fs_spec.tip_height,
+                tip_margin=fs_spec.tip_margin,
+                fillet_radius=fs_spec.root_fillet_radius,
             )
     except NoConjugateFlankError as err:
         raise SpecError(str(err), source=profile.source) from None

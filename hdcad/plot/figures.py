@@ -38,6 +38,17 @@ def _cs_local(cs: CsTooth, pitches=(-1, 0, 1)):
     return np.vstack(out)
 
 
+def _tooth_view(ax, cs: CsTooth, half_width: float, below: float, above: float) -> None:
+    """Equal-aspect CS-frame axes [mm] around the studied space: from ``below`` the CS tip circle
+    to ``above`` its root circle, ``half_width`` either side of the space centre."""
+    ax.set_aspect("equal")
+    ax.set_xlim(-half_width, half_width)
+    ax.set_ylim(cs.boundary_radius[0] - below, cs.boundary_radius[-1] + above)
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.grid(True, lw=0.3)
+
+
 def _centrode_axes(ax_cs, ax_tooth, params: ProfileParameters, label: str):
     curve = PitchCurve(params)
     try:
@@ -110,12 +121,7 @@ def figure_loci(params: ProfileParameters, fs: FsTooth, cs: CsTooth):
         for corner in (corners[0], corners[-1]) if len(corners) else (top,):
             x, y = place_points(pose, np.array([corner[0]]), np.array([corner[1]]))
             ax.plot(x[:, 0], y[:, 0], lw=0.8, label=f"tip corner u = {corner[0]:+.3f}, λ = {lam}")
-    ax.set_xlim(-2.5, 2.5)
-    ax.set_ylim(cs.boundary_radius[0] - 2.0, cs.boundary_radius[-1] + 0.5)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [mm]")
-    ax.set_ylabel("y [mm]")
-    ax.grid(True, lw=0.3)
+    _tooth_view(ax, cs, half_width=2.5, below=2.0, above=0.5)
     ax.legend(fontsize=7, loc="lower center")
     ax.set_title("Fig. 5: loci of the FS tooth relative to the CS", fontsize=10)
     fig.tight_layout()
@@ -139,12 +145,7 @@ def figure_tooth_in_space(params: ProfileParameters, fs: FsTooth, cs: CsTooth, c
             f"{'PASSED' if check_summary['passed'] else 'FAILED'}; max overlap "
             f"{check_summary['max_overlap_area_mm2']:.2e} mm²"
         )
-    ax.set_xlim(-1.8, 1.8)
-    ax.set_ylim(cs.boundary_radius[0] - 1.2, cs.boundary_radius[-1] + 0.3)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [mm]")
-    ax.set_ylabel("y [mm]")
-    ax.grid(True, lw=0.3)
+    _tooth_view(ax, cs, half_width=1.8, below=1.2, above=0.3)
     ax.legend(fontsize=8)
     ax.set_title(f"Fig. 7: FS tooth in the CS space\n{verdict}", fontsize=9)
     fig.tight_layout()
@@ -161,12 +162,7 @@ def figure_engagement(params: ProfileParameters, fs: FsTooth, cs: CsTooth, step_
     x, y = place_points(pose, fs.tooth_frame[:, 0], fs.tooth_frame[:, 1])
     for j, phi in enumerate(phis):
         ax.plot(x[j], y[j], lw=0.8, label=f"φ = {math.degrees(phi):+.0f}°")
-    ax.set_aspect("equal")
-    ax.set_xlim(-3.5, 3.5)
-    ax.set_ylim(cs.boundary_radius[0] - 2.5, cs.boundary_radius[-1] + 0.3)
-    ax.set_xlabel("x [mm]")
-    ax.set_ylabel("y [mm]")
-    ax.grid(True, lw=0.3)
+    _tooth_view(ax, cs, half_width=3.5, below=2.5, above=0.3)
     ax.legend(fontsize=7, ncol=3, loc="lower center")
     ax.set_title(f"Fig. 8: FS tooth through the engagement, every {step_deg:.0f}° of WG angle", fontsize=10)
     fig.tight_layout()

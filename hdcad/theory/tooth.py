@@ -381,9 +381,6 @@ def fs_tooth(
     flank_up = np.vstack([on_flank, pts[k + 1 : j], tip_point])
     flank_up = _resample(flank_up, flank_points)
 
-    def ang(p):  # polar angle about the FS centre
-        return float(polar_angle(p[0] - origin_f[0], p[1] - origin_f[1]))
-
     fillet = _arc(fc, rho_f, ang_about(on_root, fc), ang_about(on_flank, fc))  # root → flank
     fillet[0], fillet[-1] = on_root, on_flank
     pitch = math.pi / params.fs_tooth_count
@@ -396,9 +393,9 @@ def fs_tooth(
     left_fillet_down = fillet[::-1].copy()  # flank → root
     right_flank_up = mirror(left_flank_down)  # root → tip on the x > 0 side
     right_fillet_up = mirror(left_fillet_down)  # root → flank
-    a_root_left = ang(on_root)  # > 0
+    a_root_left = ang_about(on_root, origin_f)  # > 0
     root_right = _arc(origin_f, r_root, -pitch, -a_root_left)
-    tip = _arc(origin_f, r_tip, ang(right_flank_up[-1]), ang(tip_point))
+    tip = _arc(origin_f, r_tip, ang_about(right_flank_up[-1], origin_f), ang_about(tip_point, origin_f))
     root_left = _arc(origin_f, r_root, a_root_left, pitch)
     root_right[-1] = right_fillet_up[0]
     right_fillet_up[-1] = right_flank_up[0]
