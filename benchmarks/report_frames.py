@@ -3,15 +3,18 @@
     python benchmarks/report_frames.py [--frames 200] [--report PATH] [--keep DIR] [--wg-step 5] [--json out.json]
 
 Without ``--report`` it writes the paper design's report first (embedded default spec
-paper-1-80: FS 160 / CS 162, m 0.4): every part of ``hdcad build`` meshed at the report's
-display deflection (:func:`hdcad.report.html.display_deflection`: teeth 0.02 mm / 0.3 rad, the
-smooth WG parts 0.1 mm / 0.8 rad), the FS deformed by the 3D check's vertex map
+paper-1-80: FS 160 / CS 162, m 0.4) with the scene ``hdcad build`` writes
+(:func:`hdcad.outputs.report_scene`): every part meshed at the report's display deflection
+(:func:`hdcad.report.html.display_deflection`: teeth 0.02 mm / 0.3 rad, the smooth WG parts
+0.1 mm / 0.8 rad) and simplified by 0.01 mm, with a motion mesh per part (0.1 mm) that the
+viewer draws while the view moves; the FS deformed by the 3D check's vertex map
 (:class:`hdcad.check.deform3d.FsVertexMap` with the check's coning law) at the WG angles
-0°, 5°, …, 360° (``--wg-step``), the 2D check's curves at 72 WG angles and 11 sections across the face width.
-Then it opens the page from ``file://`` in the system Chromium (``/usr/bin/chromium``, no
-download), presses Play and records ``requestAnimationFrame`` time stamps over ``--frames``
-frames; it prints the median and the 95th percentile of the frame intervals [ms], the page size
-and the triangle count.
+0°, 5°, …, 360° (``--wg-step``); the 2D check's curves at 72 WG angles and 11 sections across the
+face width. Then it opens the page from ``file://`` in the system Chromium (``/usr/bin/chromium``,
+no download) with its own defaults for a machine without a GPU (software compositing, WebGL on
+SwiftShader, which ``--enable-unsafe-swiftshader`` allows), presses Play and records
+``requestAnimationFrame`` time stamps over ``--frames`` frames; it prints the median and the 95th
+percentile of the frame intervals [ms], the page size and the triangle counts.
 
 Target: median ≤ 33 ms (30 frames per second) in a 1280 × 800 window.
 """
@@ -29,7 +32,7 @@ import time
 from pathlib import Path
 
 CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
+CHROMIUM_ARGS = ["--enable-unsafe-swiftshader"]
 TARGET_MEDIAN_MS = 33.0
 
 
@@ -37,20 +40,12 @@ def paper_report(folder: Path, angles=None) -> tuple[Path, int, dict]:
     """Write the paper design's report.html (and report.json) into folder; (path, size, facts)."""
     import numpy as np
 
-    from hdcad.cad.assembly import PART_COLOURS
-    from hdcad.cad.tessellate import tessellate
     from hdcad.check.assembly3d import coning_law, settings_for
-    from hdcad.check.deform3d import FsVertexMap
     from hdcad.check.sections3d import SectionAnalysis
+    from hdcad.outputs import report_scene
     from hdcad.pipeline import build_solids, check_2d, design_drive
     from hdcad.report.html import (
-        PART_LABELS,
-        REPORT_WG_ANGLES_DEG,
-        DisplayMesh,
-        animation_from_warp,
         check_charts,
-        display_deflection,
-        part_group,
         report_files,
         report_tables,
         write_report_html,
@@ -59,14 +54,9 @@ def paper_report(folder: Path, angles=None) -> tuple[Path, int, dict]:
     t0 = time.perf_counter()
     design = design_drive(None)
     built = build_solids(design, check=False)
-    meshes = []
-    for name, solid in built.parts.items():
-        V, F = tessellate(solid, *display_deflection(name, design.params.module))
-        meshes.append(DisplayMesh(name, PART_LABELS.get(name, name), PART_COLOURS[name], V, F, part_group(name)))
+    meshes, anim = report_scene(design, built, angles)
     fs = meshes[0]
     coning = coning_law(design.params, design.dimensions, settings_for(design.spec))
-    fmap = FsVertexMap(design.params, coning, 0.5 * design.fs.outline.facts["fs_root_diameter"], fs.vertices)
-    anim = animation_from_warp("flexspline", fmap, angles or REPORT_WG_ANGLES_DEG)
     c2 = check_2d(design, 72)
     sections = SectionAnalysis(design, coning, 36, design.params.module / 100.0)
     profile = [sections.scan(float(z)) for z in np.linspace(design.dimensions.z_rim, design.dimensions.z_open, 11)]
@@ -97,6 +87,7 @@ def paper_report(folder: Path, angles=None) -> tuple[Path, int, dict]:
     facts = {
         "seconds_to_write": time.perf_counter() - t0,
         "triangles": sum(int(m.faces.shape[0]) for m in meshes),
+        "motion_triangles": sum(int((m.faces if m.motion_faces is None else m.motion_faces).shape[0]) for m in meshes),
         "fs_vertices": int(fs.vertices.shape[0]),
         "fs_frames": len(anim.wg_angle_deg),
         "interpolation_error_mm": anim.interpolation_error_mm,
@@ -178,8 +169,9 @@ def main(argv=None) -> int:
         out["chromium_args"] = CHROMIUM_ARGS + args.chromium_arg
         out["load_average_after"] = os.getloadavg()[0]
     verdict = "ok" if out["median_ms"] <= TARGET_MEDIAN_MS else "MISSED"
+    moving = f" ({out['motion_triangles']:,} while moving)" if "motion_triangles" in out else ""
     print(
-        f"report.html: {out['page_bytes'] / 1e6:.2f} MB, {out['triangles']:,} triangles, "
+        f"report.html: {out['page_bytes'] / 1e6:.2f} MB, {out['triangles']:,} triangles{moving}, "
         f"loaded in {out['page_load_s']:.2f} s"
     )
     print(

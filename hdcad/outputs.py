@@ -10,6 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Set
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .report.html import Animation, DisplayMesh
 
 
 def write_profiles(design, folder: Path, formats: Set[str]) -> dict[str, Path]:
@@ -83,6 +87,67 @@ def write_drawings(design, built, folder: Path) -> dict[str, Path]:
     return {f"{part}_drawing.{ext}": Path(out[part][ext]) for part in out for ext in ("svg", "pdf")}
 
 
+def report_scene(design, built, wg_angles_deg=None) -> tuple[list[DisplayMesh], Animation]:
+    """The report's 3D scene: a display mesh of every built part (tessellated at the report's
+    display deflection, then simplified, with a coarser motion mesh for when the view moves) and
+    the FS frames over the WG cycle from the 3D check's vertex map (``wg_angles_deg``, default
+    :data:`hdcad.report.html.REPORT_WG_ANGLES_DEG`), for both of the FS's meshes."""
+    from .cad.assembly import PART_COLOURS
+    from .cad.tessellate import tessellate
+    from .check.assembly3d import coning_law, settings_for
+    from .check.deform3d import FsVertexMap
+    from .mesh.display import simplify_mesh
+    from .report.html import (
+        PART_LABELS,
+        REPORT_WG_ANGLES_DEG,
+        DisplayMesh,
+        animation_from_warp,
+        display_deflection,
+        display_simplify_tolerance,
+        motion_deflection,
+        part_group,
+    )
+
+    module = design.params.module
+    still_tol, motion_tol = display_simplify_tolerance(module)
+    shown = []
+    for name, shape in built.parts.items():
+        lin, ang = display_deflection(name, module)
+        V, F = tessellate(shape, lin, ang, lofted=name in built.lofted)
+        Vs, Fs = simplify_mesh(V, F, still_tol)
+        coarse = motion_deflection(name)
+        if coarse is None:
+            Vm, Fm = simplify_mesh(Vs, Fs, motion_tol)
+        else:
+            Vm, Fm = simplify_mesh(*tessellate(shape, *coarse, lofted=name in built.lofted), motion_tol)
+        shown.append(
+            DisplayMesh(
+                name,
+                PART_LABELS.get(name, name),
+                PART_COLOURS.get(name, (0.7, 0.7, 0.7)),
+                Vs,
+                Fs,
+                part_group(name),
+                motion_vertices=Vm,
+                motion_faces=Fm,
+            )
+        )
+    fs = next(m for m in shown if m.name == "flexspline")
+    coning = coning_law(design.params, design.dimensions, settings_for(design.spec))
+    root_radius = design.fs_root_radius()
+    warp = FsVertexMap(design.params, coning, root_radius, fs.vertices)
+    assert fs.motion_vertices is not None  # every part above has its motion mesh
+    motion_warp = FsVertexMap(design.params, coning, root_radius, fs.motion_vertices)
+    animation = animation_from_warp(
+        "flexspline",
+        warp,
+        REPORT_WG_ANGLES_DEG if wg_angles_deg is None else wg_angles_deg,
+        "the 3D check's vertex map",
+        motion_warp=motion_warp,
+    )
+    return shown, animation
+
+
 def write_report_html(
     design,
     built,
@@ -94,37 +159,10 @@ def write_report_html(
 ) -> Path:
     """report.html: the drive in 3D (display meshes), the FS deformation over the WG cycle (frames of
     the 3D check's vertex map), the check charts, the tables of report.json and the file links."""
-    from .cad.assembly import PART_COLOURS
-    from .cad.tessellate import tessellate
-    from .check.assembly3d import coning_law, settings_for
-    from .check.deform3d import FsVertexMap
-    from .report.html import (
-        PART_LABELS,
-        REPORT_WG_ANGLES_DEG,
-        DisplayMesh,
-        animation_from_warp,
-        check_charts,
-        display_deflection,
-        part_group,
-        report_files,
-        report_tables,
-    )
+    from .report.html import check_charts, report_files, report_tables
     from .report.html import write_report_html as write_page
 
-    module = design.params.module
-    shown = []
-    for name, shape in built.parts.items():
-        lin, ang = display_deflection(name, module)
-        V, F = tessellate(shape, lin, ang, lofted=name in built.lofted)
-        shown.append(
-            DisplayMesh(
-                name, PART_LABELS.get(name, name), PART_COLOURS.get(name, (0.7, 0.7, 0.7)), V, F, part_group(name)
-            )
-        )
-    fs = next(m for m in shown if m.name == "flexspline")
-    coning = coning_law(design.params, design.dimensions, settings_for(design.spec))
-    warp = FsVertexMap(design.params, coning, design.fs_root_radius(), fs.vertices)
-    animation = animation_from_warp("flexspline", warp, REPORT_WG_ANGLES_DEG, "the 3D check's vertex map")
+    shown, animation = report_scene(design, built)
     path, _ = write_page(
         folder / "report.html",
         title=f"{design.name} — harmonic drive",

@@ -28,11 +28,8 @@ from hdcad.report.html import (
     PART_LABELS,
     Animation,
     DisplayMesh,
-    animation_from_warp,
     check_charts,
-    display_deflection,
     format_value,
-    part_group,
     report_files,
     report_tables,
     report_value,
@@ -40,7 +37,7 @@ from hdcad.report.html import (
 )
 
 CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
+CHROMIUM_ARGS = ["--enable-unsafe-swiftshader"]
 BACKGROUND = np.array([0xF4, 0xF6, 0xF9])
 PAPER_ANGLES = np.linspace(0.0, 360.0, 37)
 
@@ -347,6 +344,23 @@ def test_bad_meshes_and_frames_are_refused():
         Animation("p", [0.0, 400.0], np.zeros((2, 4, 3)))
     with pytest.raises(SpecError, match="unique"):
         write_report_html("unused.html", title="t", meshes=synthetic_meshes() * 2)
+    with pytest.raises(SpecError, match="together") as caught:
+        DisplayMesh("p", "P", (0.5, 0.5, 0.5), V, F, "flexspline", motion_vertices=V)
+    assert caught.value.key == "meshes[p].motion_faces"
+    with pytest.raises(SpecError, match="face indices") as caught:
+        DisplayMesh("p", "P", (0.5, 0.5, 0.5), V, F, "flexspline", motion_vertices=V[:3], motion_faces=F)
+    assert caught.value.key == "meshes[p].motion_faces"
+    with pytest.raises(SpecError, match="k = 2"):
+        Animation("p", [0.0, 10.0], np.zeros((2, 4, 3)), motion_vertices=np.zeros((3, 4, 3)))
+    part = DisplayMesh("p", "P", (0.5, 0.5, 0.5), V, F, "flexspline", motion_vertices=V, motion_faces=F)
+    frames = np.stack([V, V + 0.1])
+    with pytest.raises(SpecError, match="both meshes") as caught:
+        write_report_html("unused.html", title="t", meshes=[part], animation=Animation("p", [0.0, 10.0], frames))
+    assert caught.value.key == "animation.motion_vertices"
+    with pytest.raises(SpecError, match="vertices, the part") as caught:
+        bad = Animation("p", [0.0, 10.0], frames, motion_vertices=frames[:, :3])
+        write_report_html("unused.html", title="t", meshes=[part], animation=bad)
+    assert caught.value.key == "animation.motion_vertices"
 
 
 # ---- the paper design, built once ----
@@ -354,24 +368,20 @@ def test_bad_meshes_and_frames_are_refused():
 
 @pytest.fixture(scope="module")
 def paper(tmp_path_factory):
-    from hdcad.cad.assembly import PART_COLOURS
-    from hdcad.cad.tessellate import tessellate
     from hdcad.check.assembly3d import coning_law, settings_for
     from hdcad.check.deform3d import FsVertexMap
     from hdcad.check.sections3d import SectionAnalysis
+    from hdcad.outputs import report_scene
     from hdcad.pipeline import build_solids, check_2d, design_drive
 
     design = design_drive(None)
     built = build_solids(design, check=False)
-    meshes = []
-    for name, solid in built.parts.items():
-        V, F = tessellate(solid, *display_deflection(name, design.params.module))
-        meshes.append(DisplayMesh(name, PART_LABELS[name], PART_COLOURS[name], V, F, part_group(name)))
+    meshes, anim = report_scene(design, built, PAPER_ANGLES)  # the scene hdcad build writes
     fs = meshes[0]
     assert fs.name == "flexspline"
     coning = coning_law(design.params, design.dimensions, settings_for(design.spec))
-    fmap = FsVertexMap(design.params, coning, 0.5 * design.fs.outline.facts["fs_root_diameter"], fs.vertices)
-    anim = animation_from_warp("flexspline", fmap, PAPER_ANGLES, "the 3D check's vertex map, coned")
+    fmap = FsVertexMap(design.params, coning, design.fs_root_radius(), fs.vertices)
+    motion_map = FsVertexMap(design.params, coning, design.fs_root_radius(), fs.motion_vertices)
     c2 = check_2d(design, 36)
     sections = SectionAnalysis(design, coning, 36, design.params.module / 100.0)
     profile = [sections.scan(float(z)) for z in np.linspace(design.dimensions.z_rim, design.dimensions.z_open, 5)]
@@ -416,6 +426,7 @@ def paper(tmp_path_factory):
         "meshes": meshes,
         "anim": anim,
         "fmap": fmap,
+        "motion_map": motion_map,
         "charts": charts,
         "folder": folder,
         "delta_open": float(coning.delta_at(design.dimensions.z_open)),
@@ -427,7 +438,10 @@ def test_paper_report_is_small(paper):
     """At most 15 MB for the paper design (display deflections, 37 FS frames)."""
     assert paper["size"] < 15e6
     triangles = sum(m.faces.shape[0] for m in paper["meshes"])
-    assert triangles > 60_000  # the real parts (160 + 162 teeth), not a stand-in
+    assert triangles > 30_000  # the real parts (160 + 162 teeth), not a stand-in
+    # the motion meshes: the same parts with at most half the triangles
+    motion = sum(m.motion_faces.shape[0] for m in paper["meshes"])
+    assert 8_000 < motion < 0.5 * triangles
     manifest, buffer, _ = embedded(paper["path"])
     a = manifest["animations"][0]
     assert a["components"] == [0, 1]
@@ -591,6 +605,30 @@ def test_wg_slider_deforms_the_flexspline_as_the_3d_check(tidy, paper):
         -math.radians(95.0)
     )
     assert anim.vertices.shape[0] == 37
+
+
+@pytest.mark.cad
+def test_motion_meshes_follow_the_same_warp_and_give_way_to_the_full_ones(tidy, paper):
+    """While the view moves it draws the coarser motion meshes, deformed by the 3D check's warp of
+    their own vertices; when it stops, the full meshes are back."""
+    page = tidy
+    fs = paper["meshes"][0]
+    rest = fs.motion_vertices
+    rest32 = rest.astype(np.float32).astype(float)
+    step = embedded(paper["path"])[0]["animations"][0]["motion"]["step_mm"]
+    tol = 0.5 * step + 3e-6
+    page.js("hdcadViewer.setAngle(90);")
+    at90 = np.array(page.js("return hdcadViewer.motionPositions('flexspline');")).reshape(-1, 3)
+    assert at90.shape == rest.shape
+    assert np.abs(at90 - (paper["motion_map"](math.radians(90.0)) - rest + rest32)).max() < tol
+    assert page.js("return hdcadViewer.drawingMotionMeshes();") is False
+    page.page.locator("#play").click()
+    page.page.wait_for_function("() => hdcadViewer.drawingMotionMeshes()", timeout=30_000)
+    drawn = page.js("return hdcadViewer.parts.flexspline.mesh.geometry.index.count / 3;")
+    assert drawn == fs.motion_faces.shape[0]
+    page.page.locator("#play").click()
+    page.page.wait_for_function("() => !hdcadViewer.drawingMotionMeshes()", timeout=30_000)
+    assert page.js("return hdcadViewer.parts.flexspline.mesh.geometry.index.count / 3;") == fs.faces.shape[0]
 
 
 @pytest.mark.cad

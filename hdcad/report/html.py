@@ -90,6 +90,9 @@ class DisplayMesh:
         faces: (m, 3) int, indices into ``vertices``, counter-clockwise seen from outside.
         group: parts of a group move together: ``flexspline``, ``circular_spline`` (static) and
             ``wave_generator`` (cam, races, balls, cage: turned by −φ about Z at WG angle φ).
+        motion_vertices, motion_faces: optional coarser mesh of the same part, drawn while the
+            view moves (play, orbit, sliders) and replaced by the full one when it stops; both or
+            neither.
     Raises:
         SpecError: wrong shapes, non-finite vertices, face indices out of range, colour outside 0-1.
     """
@@ -100,9 +103,24 @@ class DisplayMesh:
     vertices: np.ndarray
     faces: np.ndarray
     group: str
+    motion_vertices: np.ndarray | None = None
+    motion_faces: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         where = f"meshes[{self.name}]"
+        V, F = _checked_mesh(self.vertices, self.faces, where, "")
+        object.__setattr__(self, "vertices", V)
+        object.__setattr__(self, "faces", F)
+        if (self.motion_vertices is None) != (self.motion_faces is None):
+            raise SpecError(
+                "give motion_vertices and motion_faces together, or neither",
+                key=f"{where}.motion_faces" if self.motion_faces is None else f"{where}.motion_vertices",
+                value=None,
+            )
+        if self.motion_vertices is not None:
+            Vm, Fm = _checked_mesh(self.motion_vertices, self.motion_faces, where, "motion_")
+            object.__setattr__(self, "motion_vertices", Vm)
+            object.__setattr__(self, "motion_faces", Fm)
         if not re.fullmatch(r"[A-Za-z0-9_-]+", self.name or ""):
             raise SpecError(
                 "a part name is letters, digits, '_' and '-'; rename the part", key=f"{where}.name", value=self.name
@@ -113,26 +131,30 @@ class DisplayMesh:
                 key=f"{where}.group",
                 value=self.group,
             )
-        V = np.asarray(self.vertices, dtype=float)
-        F = np.asarray(self.faces)
-        if V.ndim != 2 or V.shape[1] != 3 or V.shape[0] == 0:
-            raise SpecError("vertices must be a non-empty (n, 3) array [mm]", key=f"{where}.vertices", value=V.shape)
-        if not np.all(np.isfinite(V)):
-            raise SpecError("vertices must be finite; mesh the part again", key=f"{where}.vertices", value="non-finite")
-        if F.ndim != 2 or F.shape[1] != 3 or F.shape[0] == 0 or not np.issubdtype(F.dtype, np.integer):
-            raise SpecError("faces must be a non-empty (m, 3) integer array", key=f"{where}.faces", value=F.shape)
-        if F.min() < 0 or F.max() >= V.shape[0]:
-            raise SpecError(
-                f"face indices must lie in 0..{V.shape[0] - 1}",
-                key=f"{where}.faces",
-                value=(int(F.min()), int(F.max())),
-            )
         rgb = tuple(float(c) for c in self.colour_rgb)
         if len(rgb) != 3 or not all(0.0 <= c <= 1.0 for c in rgb):
             raise SpecError("colour_rgb is three numbers in 0..1", key=f"{where}.colour_rgb", value=self.colour_rgb)
-        object.__setattr__(self, "vertices", V)
-        object.__setattr__(self, "faces", F.astype(np.int64, copy=False))
         object.__setattr__(self, "colour_rgb", rgb)
+
+
+def _checked_mesh(vertices, faces, where: str, prefix: str) -> tuple[np.ndarray, np.ndarray]:
+    """(V float, F int64) of a display mesh, or SpecError naming ``where.<prefix>vertices|faces``."""
+    V = np.asarray(vertices, dtype=float)
+    F = np.asarray(faces)
+    vkey, fkey = f"{where}.{prefix}vertices", f"{where}.{prefix}faces"
+    if V.ndim != 2 or V.shape[1] != 3 or V.shape[0] == 0:
+        raise SpecError("vertices must be a non-empty (n, 3) array [mm]", key=vkey, value=V.shape)
+    if not np.all(np.isfinite(V)):
+        raise SpecError("vertices must be finite; mesh the part again", key=vkey, value="non-finite")
+    if F.ndim != 2 or F.shape[1] != 3 or F.shape[0] == 0 or not np.issubdtype(F.dtype, np.integer):
+        raise SpecError("faces must be a non-empty (m, 3) integer array", key=fkey, value=F.shape)
+    if F.min() < 0 or F.max() >= V.shape[0]:
+        raise SpecError(
+            f"face indices must lie in 0..{V.shape[0] - 1}",
+            key=fkey,
+            value=(int(F.min()), int(F.max())),
+        )
+    return V, F.astype(np.int64, copy=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -144,6 +166,8 @@ class Animation:
         wg_angle_deg: (k,) WG angles φ [deg], strictly increasing, within 0..360, k ≥ 2.
         vertices: (k, n, 3) float [mm], the part's vertices at each φ in the CS frame (for the FS:
             :class:`hdcad.check.deform3d.FsVertexMap`, the warp of the 3D check).
+        motion_vertices: (k, n_motion, 3), the same frames of the part's motion mesh
+            (:class:`DisplayMesh` ``motion_vertices``); required when the part has one.
     Raises:
         SpecError: wrong shapes, angles not increasing or outside 0..360, non-finite values.
     """
@@ -156,6 +180,7 @@ class Animation:
     interpolation_error_mm: float | None = None
     """Largest distance [mm] of the linear interpolation halfway between frames from the true
     warp (:func:`animation_from_warp` measures it); shown under the WG slider."""
+    motion_vertices: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         a = np.asarray(self.wg_angle_deg, dtype=float).reshape(-1)
@@ -181,6 +206,17 @@ class Animation:
             raise SpecError("frames must be finite", key=f"{where}.vertices", value="non-finite")
         object.__setattr__(self, "wg_angle_deg", a)
         object.__setattr__(self, "vertices", V)
+        if self.motion_vertices is not None:
+            M = np.asarray(self.motion_vertices, dtype=float)
+            if M.ndim != 3 or M.shape[0] != a.size or M.shape[2] != 3:
+                raise SpecError(
+                    f"motion_vertices must be (k, n, 3) with k = {a.size} angles",
+                    key=f"{where}.motion_vertices",
+                    value=M.shape,
+                )
+            if not np.all(np.isfinite(M)):
+                raise SpecError("frames must be finite", key=f"{where}.motion_vertices", value="non-finite")
+            object.__setattr__(self, "motion_vertices", M)
 
 
 class Chart(NamedTuple):
@@ -221,9 +257,14 @@ class FileLink(NamedTuple):
 
 
 def animation_from_warp(
-    part: str, warp: Callable[[float], np.ndarray], wg_angle_deg: Iterable[float], frames_note: str = ""
+    part: str,
+    warp: Callable[[float], np.ndarray],
+    wg_angle_deg: Iterable[float],
+    frames_note: str = "",
+    motion_warp: Callable[[float], np.ndarray] | None = None,
 ) -> Animation:
-    """Frames of a part from a warp ``φ [rad] → (n, 3) vertices [mm]`` (e.g. a FsVertexMap).
+    """Frames of a part from a warp ``φ [rad] → (n, 3) vertices [mm]`` (e.g. a FsVertexMap), and
+    of its motion mesh from ``motion_warp`` (the same map of the motion mesh's vertices).
 
     The warp is also evaluated halfway between consecutive frames, to measure how far the
     viewer's linear interpolation strays from it (``interpolation_error_mm``).
@@ -234,7 +275,10 @@ def animation_from_warp(
     for j in range(angles.size - 1):
         mid = np.asarray(warp(math.radians(0.5 * (angles[j] + angles[j + 1]))), dtype=float)
         error = max(error, float(np.linalg.norm(0.5 * (frames[j] + frames[j + 1]) - mid, axis=1).max()))
-    return Animation(part, angles, frames, frames_note, error)
+    motion = None
+    if motion_warp is not None:
+        motion = np.stack([np.asarray(motion_warp(math.radians(a)), dtype=float) for a in angles])
+    return Animation(part, angles, frames, frames_note, error, motion)
 
 
 def report_value(report: Mapping, key: str) -> Any:
@@ -278,6 +322,22 @@ DISPLAY_TOOTH_DEFLECTION_MODULES = 0.05
 """Chord deflection of the toothed parts' display meshes, in modules (0.02 mm at m 0.4)."""
 DISPLAY_SMOOTH_DEFLECTION = (0.1, 0.8)
 """(linear [mm], angular [rad]) deflection of the smooth parts (cam, races, balls, cage)."""
+DISPLAY_SIMPLIFY_MODULES = 0.025
+"""Edge-collapse tolerance of the still display meshes, in modules (0.01 mm at m 0.4): about half
+the triangles of OCCT's tessellation go, the surface moves by less than half its deflection."""
+MOTION_SIMPLIFY_MODULES = 0.25
+"""Edge-collapse tolerance of the motion meshes drawn while the view moves, in modules (0.1 mm at
+m 0.4, under a pixel of the whole-drive view at the resolution the viewer draws while moving):
+an eighth of the FS tessellation's triangles."""
+MOTION_SMOOTH_DEFLECTION = (0.3, 1.2)
+"""(linear [mm], angular [rad]) deflection of the smooth parts' motion meshes (re-meshed: edge
+collapse cannot thin a sphere's triangles)."""
+
+
+def display_simplify_tolerance(module: float) -> tuple[float, float]:
+    """(still, motion) edge-collapse tolerances [mm] of the report's display meshes."""
+    return DISPLAY_SIMPLIFY_MODULES * module, MOTION_SIMPLIFY_MODULES * module
+
 
 REPORT_WG_ANGLES_DEG = tuple(float(a) for a in range(0, 361, 5))
 """WG angles of the FS frames (5° apart: halfway between frames the linear interpolation is
@@ -293,6 +353,13 @@ def display_deflection(part: str, module: float) -> tuple[float, float]:
     if part in TOOTHED_PARTS:
         return DISPLAY_TOOTH_DEFLECTION_MODULES * module, 0.3
     return DISPLAY_SMOOTH_DEFLECTION
+
+
+def motion_deflection(part: str) -> tuple[float, float] | None:
+    """(linear [mm], angular [rad]) deflection a part's motion mesh is tessellated at, or None when
+    it is its still display mesh simplified further (the toothed parts: OCCT's grid on the lofted
+    flanks does not get coarser with the deflection)."""
+    return None if part in TOOTHED_PARTS else MOTION_SMOOTH_DEFLECTION
 
 
 WAVE_GENERATOR_PARTS = frozenset(
@@ -673,29 +740,26 @@ class _Buffer:
         return base64.b64encode(gzip.compress(b"".join(self.parts), compresslevel=6, mtime=0)).decode("ascii")
 
 
-def _encode_animation(anim: Animation, rest: np.ndarray, buf: _Buffer) -> dict:
+def _encode_animation(part: str, angles: np.ndarray, frames: np.ndarray, rest: np.ndarray, buf: _Buffer) -> dict:
     """Frames as Int16 multiples of one step, of the moving vertices and changing coordinates only,
     each frame stored as its difference from the one before (modulo 2¹⁶: the viewer's running sum
     in an Int16Array gives the values back exactly)."""
-    D = anim.vertices - rest[None]
+    D = frames - rest[None]
     peak = float(np.abs(D).max())
     step = peak / INT16_MAX if peak > 0.0 else 1.0
     moving = np.nonzero(np.abs(D).max(axis=(0, 2)) > 0.5 * step)[0]
     comps = [c for c in range(3) if float(np.abs(D[:, :, c]).max()) > 0.5 * step]
     Q = np.rint(D[:, moving][:, :, comps] / step).astype(np.int32)
     T = np.diff(Q, axis=0, prepend=np.zeros_like(Q[:1])) & 0xFFFF
-    angles = anim.wg_angle_deg
     index_kind = "u16" if rest.shape[0] <= 65536 else "u32"
     return {
-        "part": anim.part,
+        "part": part,
         "wg_angle_deg": [float(x) for x in angles],
         "step_mm": step,
         "max_displacement_mm": peak,
         "components": [int(c) for c in comps],
         "moving": buf.add(moving, index_kind),
         "frames": buf.add(T.astype(np.uint16).view(np.int16), "i16", delta_of=int(moving.size * len(comps))),
-        "note": anim.frames_note,
-        "interpolation_error_mm": anim.interpolation_error_mm,
     }
 
 
@@ -940,19 +1004,42 @@ def write_report_html(
                 "faces": buf.add(m.faces, "u16" if n <= 65536 else "u32"),
             }
         )
+        if m.motion_vertices is not None and m.motion_faces is not None:
+            nm = m.motion_vertices.shape[0]
+            parts_json[-1]["motion"] = {
+                "vertex_count": nm,
+                "triangle_count": int(m.motion_faces.shape[0]),
+                "vertices": buf.add(m.motion_vertices, "f32"),
+                "faces": buf.add(m.motion_faces, "u16" if nm <= 65536 else "u32"),
+            }
     anim_json = []
     for a in anims:
         if a.part not in by_name:
             raise SpecError(f"no part of that name among {names}", key="animation.part", value=a.part)
-        rest = by_name[a.part].vertices
-        if a.vertices.shape[1] != rest.shape[0]:
-            raise SpecError(
-                f"frames have {a.vertices.shape[1]} vertices, the part {rest.shape[0]}; "
-                "warp the display mesh's own vertices",
-                key="animation.vertices",
-                value=a.part,
-            )
-        anim_json.append(_encode_animation(a, rest, buf))
+        shown = by_name[a.part]
+        for frames, rest, key in (
+            (a.vertices, shown.vertices, "vertices"),
+            (a.motion_vertices, shown.motion_vertices, "motion_vertices"),
+        ):
+            if (frames is None) != (rest is None):
+                raise SpecError(
+                    "an animated part with a motion mesh needs the frames of both meshes (and only then)",
+                    key=f"animation.{key}",
+                    value=a.part,
+                )
+            if frames is not None and rest is not None and frames.shape[1] != rest.shape[0]:
+                raise SpecError(
+                    f"frames have {frames.shape[1]} vertices, the part {rest.shape[0]}; "
+                    "warp the display mesh's own vertices",
+                    key=f"animation.{key}",
+                    value=a.part,
+                )
+        encoded = _encode_animation(a.part, a.wg_angle_deg, a.vertices, shown.vertices, buf)
+        encoded["note"] = a.frames_note
+        encoded["interpolation_error_mm"] = a.interpolation_error_mm
+        if a.motion_vertices is not None and shown.motion_vertices is not None:
+            encoded["motion"] = _encode_animation(a.part, a.wg_angle_deg, a.motion_vertices, shown.motion_vertices, buf)
+        anim_json.append(encoded)
     groups = [g for g in GROUP_ORDER if g in {m.group for m in meshes}]
     groups += [g for g in dict.fromkeys(m.group for m in meshes) if g not in groups]
     manifest = {

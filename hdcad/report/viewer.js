@@ -382,8 +382,28 @@
       const holder = new THREE.Group();
       holder.add(mesh);
       groups[p.group].add(holder);
-      parts[p.name] = { info: p, mesh, edges, holder, position, rest, material, explodeDz: 0 };
+      // the coarser mesh drawn while the view moves (the same part, fewer triangles)
+      let motion = null;
+      if (p.motion) {
+        const mRest = decodeArray(buffer, p.motion.vertices);
+        const mGeometry = new THREE.BufferGeometry();
+        const mPosition = new THREE.BufferAttribute(new Float32Array(mRest), 3);
+        mGeometry.setAttribute('position', mPosition);
+        mGeometry.setIndex(new THREE.BufferAttribute(decodeArray(buffer, p.motion.faces), 1));
+        mGeometry.boundingBox = geometry.boundingBox;
+        mGeometry.boundingSphere = geometry.boundingSphere;
+        motion = { geometry: mGeometry, position: mPosition, rest: mRest };
+      }
+      parts[p.name] = { info: p, mesh, edges, holder, position, rest, material, explodeDz: 0, still: geometry, motion };
       box.union(geometry.boundingBox);
+    }
+    // while the view moves every part is drawn from its motion mesh (software WebGL pays for each
+    // triangle); the full mesh and its edges come back with the still frame
+    let motionMeshes = false;
+    function useMotionMeshes(on) {
+      if (on === motionMeshes) return;
+      motionMeshes = on;
+      for (const p of Object.values(parts)) if (p.motion) p.mesh.geometry = on ? p.motion.geometry : p.still;
     }
     // outer parts first: they hide the inner ones, whose pixels the depth test then skips
     Object.values(parts)
@@ -411,25 +431,23 @@
     // animations: frames of a part's moving vertices, Int16 multiples of step_mm
     const anims = manifest.animations.map((a) => {
       const part = parts[a.part];
-      const anim = { ...a, part, moving: decodeArray(buffer, a.moving), frames: decodeArray(buffer, a.frames) };
+      const track = (enc, position, rest) => ({ step_mm: enc.step_mm, components: enc.components,
+        moving: decodeArray(buffer, enc.moving), frames: decodeArray(buffer, enc.frames), position, rest });
+      const tracks = [track(a, part.position, part.rest)];
+      if (a.motion && part.motion) {
+        tracks.push(track(a.motion, part.motion.position, part.motion.rest));
+        part.motion.position.setUsage(THREE.DynamicDrawUsage);
+      }
       part.mesh.frustumCulled = false;
       part.edges.frustumCulled = false;
       part.position.setUsage(THREE.DynamicDrawUsage); // rewritten every frame while playing
-      return anim;
+      return { ...a, part, tracks };
     });
 
-    function applyAnimation(anim, phi) {
-      const A = anim.wg_angle_deg;
-      const K = A.length;
-      let k0 = 0, k1 = 0, t = 0;
-      if (phi >= A[K - 1]) { k0 = k1 = K - 1; } else if (phi > A[0]) {
-        let lo = 0, hi = K - 1;
-        while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (A[mid] <= phi) lo = mid; else hi = mid; }
-        k0 = lo; k1 = hi; t = (phi - A[lo]) / (A[hi] - A[lo]);
-      }
-      const pos = anim.part.position.array, rest = anim.part.rest;
-      const mv = anim.moving, Q = anim.frames, comps = anim.components, nc = comps.length, nm = mv.length;
-      const w0 = (1 - t) * anim.step_mm, w1 = t * anim.step_mm;
+    function applyTrack(tr, k0, k1, t) {
+      const pos = tr.position.array, rest = tr.rest;
+      const mv = tr.moving, Q = tr.frames, comps = tr.components, nc = comps.length, nm = mv.length;
+      const w0 = (1 - t) * tr.step_mm, w1 = t * tr.step_mm;
       const b0 = k0 * nm * nc, b1 = k1 * nm * nc;
       for (let i = 0; i < nm; i++) {
         const v = mv[i] * 3;
@@ -439,7 +457,18 @@
           pos[at] = rest[at] + w0 * Q[b0 + j] + w1 * Q[b1 + j];
         }
       }
-      anim.part.position.needsUpdate = true;
+      tr.position.needsUpdate = true;
+    }
+    function applyAnimation(anim, phi) {
+      const A = anim.wg_angle_deg;
+      const K = A.length;
+      let k0 = 0, k1 = 0, t = 0;
+      if (phi >= A[K - 1]) { k0 = k1 = K - 1; } else if (phi > A[0]) {
+        let lo = 0, hi = K - 1;
+        while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (A[mid] <= phi) lo = mid; else hi = mid; }
+        k0 = lo; k1 = hi; t = (phi - A[lo]) / (A[hi] - A[lo]);
+      }
+      for (const tr of anim.tracks) applyTrack(tr, k0, k1, t);
       return { k0, k1, t };
     }
 
@@ -529,11 +558,15 @@
     }
 
     // Rendering on demand. While something moves (play, explode, orbit, a slider) the view is drawn
-    // at a pixel ratio that adapts to keep about 30 frames per second on slow (software) WebGL;
+    // from the motion meshes at a pixel ratio that adapts to keep above 30 frames per second on slow
+    // (software) WebGL;
     // 0.2 s after the motion stops it is drawn once more at twice the resolution (supersampled).
     const dpr = window.devicePixelRatio || 1;
     const quality = { still: Math.min(2, 2 * dpr), motionMax: Math.min(1, dpr), motion: Math.min(1, dpr),
-      current: 0, ema: null, count: 0 };
+      current: 0, ema: null, count: 0, ceiling: Infinity };
+    // a moving frame should take well under 33 ms (30 frames per second): above 26 ms (a running
+    // mean) the pixel ratio comes down, not below 0.3 of the device's
+    const FRAME_BUDGET_MS = 26, MOTION_FLOOR = 0.3 * Math.min(1, dpr);
     let pending = false;
     let frameTimes = null;
     let interacting = false;
@@ -562,6 +595,7 @@
       stillTimer = null;
       wasMoving = false;
       setRatio(quality.still);
+      useMotionMeshes(false);
       showEdges(true);
       renderNow();
       readout(lastFrame);
@@ -599,20 +633,26 @@
         if (wasMoving) {
           quality.ema = quality.ema === null ? sinceLast : 0.8 * quality.ema + 0.2 * Math.min(sinceLast, 1000);
           quality.count += 1;
-          if (quality.count >= 4 && quality.ema > 40 && quality.motion > 0.3) {
-            // the fragment work scales with the pixels: aim at 33 ms in one step
-            quality.motion = Math.max(0.3, quality.motion * Math.max(0.5, Math.sqrt(33 / quality.ema)));
+          if (quality.count >= 4 && quality.ema > FRAME_BUDGET_MS && quality.motion > MOTION_FLOOR) {
+            // too slow: the fragment work scales with the pixels; this ratio is remembered as too
+            // much, so that the view does not swing back and forth between two ratios
+            quality.ceiling = Math.min(quality.ceiling, quality.motion);
+            quality.motion = Math.max(MOTION_FLOOR, quality.motion * Math.max(0.5, Math.sqrt(20 / quality.ema)));
             quality.count = 0; quality.ema = null;
-          } else if (quality.count >= 12 && quality.ema < 22 && quality.motion < quality.motionMax) {
-            quality.motion = Math.min(quality.motionMax, quality.motion * 1.25); quality.count = 0; quality.ema = null;
+          } else if (quality.count >= 24 && quality.ema < 18 && quality.motion < quality.motionMax) {
+            const up = Math.min(quality.motionMax, quality.motion * 1.15, 0.97 * quality.ceiling);
+            if (up > quality.motion * 1.02) quality.motion = up;
+            quality.count = 0; quality.ema = null;
           }
         }
         setRatio(quality.motion);
+        useMotionMeshes(true);
         showEdges(false);
         clearTimeout(stillTimer);
         stillTimer = again ? null : setTimeout(renderStill, 200); // after the last frame of a motion
       } else {
         setRatio(quality.still);
+        useMotionMeshes(false);
         showEdges(true);
       }
       wasMoving = moving;
@@ -749,6 +789,8 @@
     $('overlay').remove();
     const triangles = manifest.parts.reduce((s, p) => s + p.triangle_count, 0);
     $('viewport').dataset.triangles = String(triangles);
+    $('viewport').dataset.motionTriangles = String(manifest.parts.reduce(
+      (s, p) => s + (p.motion ? p.motion.triangle_count : p.triangle_count), 0));
 
     // ---- API for tests and scripts ----
     Object.assign(api, {
@@ -756,6 +798,7 @@
       edgeCount,
       setAngle(deg) { state.phi = ((deg % 360) + 360) % 360; applyAngle(); renderStill(); return state.phi; },
       positions(name) { return Array.from(parts[name].position.array); },
+      motionPositions(name) { return parts[name].motion ? Array.from(parts[name].motion.position.array) : null; },
       render() { renderStill(); },
       snapshot() { renderStill(); return renderer.domElement.toDataURL('image/png'); },
       view(name) { VIEWS[name](); renderStill(); },
@@ -767,6 +810,7 @@
       startFrameLog() { frameTimes = []; },
       stopFrameLog() { const t = frameTimes || []; frameTimes = null; return t; },
       frameLogLength() { return frameTimes ? frameTimes.length : 0; },
+      drawingMotionMeshes() { return motionMeshes; },
     });
     document.body.dataset.viewer = 'ready';
     resolveReady(true);
