@@ -36,6 +36,9 @@ from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS, TopoDS_Face
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from ..errors import KernelError
 
@@ -138,6 +141,26 @@ def merge_exact(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return V[first[order]], rank[inverse][F]
 
 
+MERGE_DISTANCE = 1e-9
+"""[mm] Vertices closer than this are one when bitwise merging leaves the mesh open: the nodes of
+a face placed by a location (a transformed copy) can differ from its neighbour's shared edge
+nodes in the last bits (3.6e-15 mm seen on an elliptical race's end face); the finest feature a
+part has is thousands of times larger."""
+
+
+def merge_close(V: np.ndarray, F: np.ndarray, distance: float) -> tuple[np.ndarray, np.ndarray]:
+    """Merge vertices within ``distance`` of each other (each cluster onto its first vertex)."""
+    pairs = cKDTree(V).query_pairs(distance, output_type="ndarray")
+    if pairs.size == 0:
+        return V, F
+    n = V.shape[0]
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    first = np.full(label.max() + 1, n, dtype=np.int64)
+    np.minimum.at(first, label, np.arange(n))
+    return V, first[label][F]
+
+
 def _clean(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Drop degenerate triangles (repeated vertex or zero area) and unreferenced vertices."""
     keep = (F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 0] != F[:, 2])
@@ -200,6 +223,8 @@ def tessellate(
         if not _mesh(topo, deflection, angular_deflection, IMeshTools_MeshAlgoType_Watson, lofted):
             raise KernelError("meshing the shape", "try a coarser deflection", "BRepMesh_IncrementalMesh not done")
         V, F = _clean(*merge_exact(*_collect(topo)))
+        if not is_closed_oriented(F):  # a located face's nodes can miss its neighbour's by 1e-15 mm
+            V, F = _clean(*merge_close(V, F, MERGE_DISTANCE))
         if not fast or is_closed_oriented(F):
             return V, F
         fast = False  # the fast pass gave an open mesh: mesh again the former way
