@@ -770,6 +770,7 @@ def build(
     """
     from .cad.export import tessellate_parts, write_step_files
     from .cad.mounted import bearing_as_bought, mounted_parts
+    from .check.mounted import check_mounted_assembly
     from .design.fits import drive_fits, fits_document, retention_tolerances
     from .fileio import staged_folder, write_text_atomic
     from .mesh.files import write_3mf, write_stl
@@ -891,6 +892,17 @@ def build(
             }
             if not report_3d["summary"]["passed"]:
                 failures.append(f"3D check: {report_3d['summary']['reason']}")
+            if mounted:
+                stage("mounted assembly check")
+                t0 = time.perf_counter()
+                if assembly_meshes is None:
+                    assembly_meshes, _ = tessellate_parts(
+                        mounted, export_deflections(design, list(mounted)), angular, frozenset({"flexspline"})
+                    )
+                checks["mounted_assembly"] = check_mounted_assembly(assembly_meshes, report_3d, wg_angle)
+                timings["check_mounted"] = time.perf_counter() - t0
+                if not checks["mounted_assembly"]["passed"]:
+                    failures.append(f"mounted assembly: {checks['mounted_assembly']['reason']}")
             if "stl" in formats:
                 stage("mesh checks")
                 t0 = time.perf_counter()

@@ -19,8 +19,10 @@ Per template (kept cheap so that the whole gate stays within a few minutes on 2 
 - for the smallest and the largest cup and both printable drives (:data:`MOUNTED_CHECKED`; the
   paper design in ``test_mounted.py``), the mounted flexspline as ``assembly.step`` holds it (the
   B-rep lofted from its deformed sections at WG angle 0, about 15 s of CPU each): one valid solid
-  whose mesh meets the CS no deeper than the mesh tolerance (its press fit on the bearing is
-  compared with the 3D check's for the paper design in ``test_mounted.py``).
+  whose mesh meets the CS no deeper than the mesh tolerance, and the mounted-assembly check of
+  ``hdcad build --check`` (:func:`hdcad.check.mounted.check_mounted_assembly`) on it with the
+  gate's WG meshes: nothing of the WG on the CS, the bearing's press fit on the band equal to the
+  3D check's, the teeth engaged both ways.
 """
 
 from pathlib import Path
@@ -34,6 +36,7 @@ from hdcad.cad.tessellate import tessellate
 from hdcad.check.assembly3d import run_check_3d
 from hdcad.check.manifolds import overlap_depth, to_manifold
 from hdcad.check.meshcheck import check_arrays
+from hdcad.check.mounted import check_mounted_assembly
 from hdcad.pipeline import assembly_3d
 
 TEMPLATES = sorted((Path(__file__).parent.parent / "templates").glob("*.yaml"))
@@ -83,5 +86,17 @@ def test_template_meshes_are_closed_and_fs_clears_cs_in_3d(template):
     sections = teeth.fs_section_outlines() or straight_sections(teeth.fs.outline, dims.z_rim, dims.z_open)
     mounted = mounted_flexspline(sections, teeth.params, teeth.coning, dims.cup, 0.0)
     assert mounted.is_valid
-    fs = to_manifold(*tessellate(mounted, s["mesh_deflection_mm"], lofted=True), "mounted flexspline")
+    fs_mesh = tessellate(mounted, s["mesh_deflection_mm"], lofted=True)
+    fs = to_manifold(*fs_mesh, "mounted flexspline")
     assert overlap_depth(fs ^ asm.cs) <= s["depth_tolerance_mm"]
+    # what hdcad build --check asks of the mounted assembly, with the gate's WG meshes at angle 0:
+    # no clash, nothing of the WG on the CS, the press fit the 3D check's (over the band it
+    # modelled), the teeth engaged both ways
+    parts = {name: mesh for name, mesh in asm.meshes.items() if name != "flexspline"}
+    mounted_check = check_mounted_assembly({"flexspline": fs_mesh, **parts}, report, 0.0)
+    assert mounted_check["passed"], mounted_check["reason"]
+    press = mounted_check["press_fit"]
+    assert press is not None and press["check_3d_wg_angle_deg"] == 0.0
+    assert abs(press["volume_mm3"] - press["check_3d_volume_mm3"]) <= press["allowed_difference_mm3"]
+    engaged = mounted_check["engagement"]
+    assert min(engaged["depth_ccw_mm"], engaged["depth_cw_mm"]) > s["depth_tolerance_mm"]

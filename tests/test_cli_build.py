@@ -128,6 +128,14 @@ def test_the_assembly_is_mounted_the_teeth_engaged_the_bearing_on_its_press_fit(
     press = (fs ^ outer).volume()
     checked = report["checks"]["check_3d_per_angle"]["race_fs_volume_mm3"][0]
     assert press == pytest.approx(checked, rel=0.05)
+    # the build's own mounted-assembly check measured the same meshes (read back from the file here)
+    mounted = report["checks"]["mounted_assembly"]
+    assert mounted["passed"], mounted["reason"]
+    assert mounted["press_fit"]["volume_mm3"] == pytest.approx(press, rel=1e-3)
+    assert mounted["press_fit"]["check_3d_volume_mm3"] == checked
+    assert mounted["fs_cs_volume_mm3"] == pytest.approx(fs_cs, rel=1e-2, abs=1e-4)
+    engaged = mounted["engagement"]
+    assert min(engaged["depth_ccw_mm"], engaged["depth_cw_mm"]) > mounted["depth_tolerance_mm"]
     # the WG clears the CS, and the mounted races are elliptical (not the round part files)
     for wg in ("wave_generator_cam", "bearing_outer_race", "bearing_inner_race"):
         assert (parts[wg] ^ cs).volume() == 0.0, wg

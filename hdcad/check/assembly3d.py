@@ -199,6 +199,8 @@ class Assembly3D:
         if z_cut > 0.0:
             fs = fs.trim_by_plane((0.0, 0.0, 1.0), z_cut)
         self.fs0 = fs
+        self.fs_z_min = float(fs.bounding_box()[2])
+        """The lowest z of the FS body the check models [mm] (what lies below it is not checked)."""
         fs_mesh = fs.to_mesh64()
         self.triangles["flexspline_trimmed"] = int(np.asarray(fs_mesh.tri_verts).shape[0])
         self._fs_vertices = np.asarray(fs_mesh.vert_properties)[:, :3].astype(float)
@@ -469,6 +471,7 @@ class Assembly3D:
             "depth_tolerance_mm": tol,
             "max_fs_cs_depth_mm": float(fs_cs_depth.max()),
             "mesh_deflection_mm": self.deflection,
+            "fs_model_z_min_mm": self.fs_z_min,
             "clearance_min_mm": self._clearance_min(),
             "max_fs_cs_volume_mm3": max_fs_cs,
             "max_wg_cs_volume_mm3": float(wg_cs.max()) if self.wg else None,

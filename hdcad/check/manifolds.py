@@ -15,8 +15,8 @@ def to_manifold(V: np.ndarray, F: np.ndarray, what: str) -> manifold3d.Manifold:
         KernelError: the mesh is not an oriented 2-manifold (manifold3d's status names why).
     """
     mesh = manifold3d.Mesh64(
-        vert_properties=np.ascontiguousarray(V, dtype=np.float64),
-        tri_verts=np.ascontiguousarray(F, dtype=np.uint64),
+        vert_properties=np.require(V, dtype=np.float64, requirements=["C", "W"]),
+        tri_verts=np.require(F, dtype=np.uint64, requirements=["C", "W"]),
     )
     solid = manifold3d.Manifold(mesh)
     status = solid.status()
