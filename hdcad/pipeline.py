@@ -843,10 +843,8 @@ def build(
         )
         check_meshes_in.update(made)
     assembly_meshes = None
-    if "3mf" in formats:
-        assembly_meshes, _ = tessellate_parts(
-            mounted, export_deflections(design, list(mounted)), angular, frozenset({"flexspline"})
-        )
+    if mounted and ("3mf" in formats or check):  # assembly.3mf, the mounted-assembly check
+        assembly_meshes = mounted_meshes(design, built, mounted, check_meshes_in, math.radians(wg_angle), angular)
     timings["tessellate"] = time.perf_counter() - t0
     kept: tuple[str, ...] = ()
     if keep_existing and target.is_dir():
@@ -863,7 +861,7 @@ def build(
             stage("STL files")
             for name, (V, F) in meshes.items():
                 files[f"{name}.stl"] = write_stl(folder / f"{name}.stl", V, F)
-        if assembly_meshes is not None:
+        if assembly_meshes is not None and "3mf" in formats:
             files["assembly.3mf"] = write_3mf(folder / "assembly.3mf", assembly_meshes)
         if printable:
             stage("print plates")
@@ -892,13 +890,9 @@ def build(
             }
             if not report_3d["summary"]["passed"]:
                 failures.append(f"3D check: {report_3d['summary']['reason']}")
-            if mounted:
+            if assembly_meshes is not None:
                 stage("mounted assembly check")
                 t0 = time.perf_counter()
-                if assembly_meshes is None:
-                    assembly_meshes, _ = tessellate_parts(
-                        mounted, export_deflections(design, list(mounted)), angular, frozenset({"flexspline"})
-                    )
                 checks["mounted_assembly"] = check_mounted_assembly(assembly_meshes, report_3d, wg_angle)
                 timings["check_mounted"] = time.perf_counter() - t0
                 if not checks["mounted_assembly"]["passed"]:
@@ -938,6 +932,33 @@ def build(
         timings["total"] = time.perf_counter() - t_start  # report.json has every stage, the HTML's too
         write_text_atomic(folder / "report.json", report_text(report))
     return BuildResult(report, target, not failures, failures)
+
+
+def mounted_meshes(design: DriveDesign, built, mounted: dict, known: dict, wg_angle: float, angular: float) -> dict:
+    """Meshes of the mounted parts (``mounted``, from :func:`hdcad.cad.mounted.mounted_parts` at
+    WG angle ``wg_angle`` [rad]) at the export deflections, in their order.
+
+    A part the WG turns is the mesh of the part as built turned by −φ about Z (a rigid turn of its
+    vertices), a part that stays is its mesh as built: both from ``known`` (meshes of
+    ``built.parts``) where it has them; only the rest is tessellated (the deformed FS, the parts
+    ``known`` lacks).
+    """
+    from .cad.export import tessellate_parts
+    from .cad.mounted import WG_PART_NAMES
+
+    c, s = math.cos(-wg_angle), math.sin(-wg_angle)
+    turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    todo = {
+        name: built.parts[name] if name in WG_PART_NAMES else shape
+        for name, shape in mounted.items()
+        if name == "flexspline" or name not in known
+    }
+    made, _ = tessellate_parts(todo, export_deflections(design, list(todo)), angular, frozenset({"flexspline"}))
+    out = {}
+    for name in mounted:
+        V, F = made[name] if name in made else known[name]
+        out[name] = (V @ turn.T if name in WG_PART_NAMES and wg_angle else V, F)
+    return out
 
 
 def report_text(report: dict) -> str:

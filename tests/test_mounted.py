@@ -37,7 +37,7 @@ from hdcad.cad.tessellate import is_closed_oriented, tessellate
 from hdcad.check.assembly3d import Check3DSettings, mesh_deflections
 from hdcad.check.manifolds import overlap_depth, rotate_z, to_manifold
 from hdcad.errors import SpecError
-from hdcad.pipeline import build_solids, check_3d, design_drive
+from hdcad.pipeline import build_solids, check_3d, design_drive, export_deflections, mounted_meshes
 from hdcad.theory.compensation import ARCSEC
 from hdcad.theory.coning import ConingLaw, local_curve
 from hdcad.theory.meshing import deformed_bore, deformed_fs_outline, tooth_margins, tooth_state_phis
@@ -417,6 +417,25 @@ def test_the_bearing_press_fit_is_the_3d_checks(design, mounted, solids, report_
     assert expected > 1.0  # a real press fit (the rigid race against the coned bore), not numerical contact
     assert press == pytest.approx(expected, rel=0.05)
     print(f"press fit: B-rep mesh {press:.3f} mm³, 3D check {expected:.3f} mm³")
+
+
+def test_mounted_meshes_are_the_built_meshes_turned_with_the_wave_generator(design, built):
+    """A WG part's mesh in the mounted assembly is its built mesh turned by −φ (as the B-rep is
+    turned), the CS's is its own; from the known meshes or tessellated when unknown."""
+    names = ("circular_spline", "wave_generator_cam")
+    every = mounted_parts(design, built, PHI_17, flexspline=built.parts["flexspline"])
+    mounted = {n: every[n] for n in names}
+    lin = export_deflections(design, names)
+    known = {n: tessellate(built.parts[n], lin[n], 0.1) for n in names}
+    for reused in (known, {"circular_spline": known["circular_spline"]}):
+        out = mounted_meshes(design, built, mounted, reused, PHI_17, 0.1)
+        assert list(out) == list(names)
+        assert out["circular_spline"][0] is known["circular_spline"][0]
+        V, F = out["wave_generator_cam"]
+        direct = tessellate(mounted["wave_generator_cam"], lin["wave_generator_cam"], 0.1)[0]
+        distance, _ = cKDTree(direct).query(V)
+        assert distance.max() < 1e-9 and V.shape == direct.shape
+        assert F.shape == known["wave_generator_cam"][1].shape
 
 
 # --------------------------------------------------------------------------------------------

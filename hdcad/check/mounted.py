@@ -21,10 +21,11 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+import manifold3d
 import numpy as np
 
 from .check2d import ARCSEC
-from .manifolds import overlap_depth, rotate_z, to_manifold
+from .manifolds import overlap_depth, rotate_z, slab_manifold, to_manifold
 
 Mesh = tuple[np.ndarray, np.ndarray]
 
@@ -41,6 +42,15 @@ WG_PARTS = (
     "bearing_cage",
 )
 """The parts that turn with the WG input, as :func:`hdcad.cad.mounted.mounted_parts` names them."""
+
+
+SLAB_MARGIN_MM = 0.1
+"""The FS is cut this far beyond the z range of the parts it is intersected with."""
+
+
+def _min_radius(solid: manifold3d.Manifold) -> float:
+    V = np.asarray(solid.to_mesh64().vert_properties)[:, :3]
+    return float(np.hypot(V[:, 0], V[:, 1]).min()) if V.size else math.inf
 
 
 def press_fit_floor(race: Mesh, depth_tolerance_mm: float) -> float:
@@ -79,8 +89,12 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
     """
     summary = check_3d["summary"]
     tol = float(summary["depth_tolerance_mm"])
-    fs = to_manifold(*meshes["flexspline"], "mounted flexspline")
-    cs = to_manifold(*meshes["circular_spline"], "circular spline")
+    V_cs = np.asarray(meshes["circular_spline"][0], dtype=float)
+    cs = to_manifold(V_cs, meshes["circular_spline"][1], "circular spline")
+    fs_whole = to_manifold(*meshes["flexspline"], "mounted flexspline")
+    # the booleans need only the part of the cup that can meet each: the rim in the CS's z range,
+    # the bore in the WG's (a tenth of the triangles of a cup with its diaphragm and hub)
+    fs = slab_manifold(fs_whole, float(V_cs[:, 2].min()) - SLAB_MARGIN_MM, float(V_cs[:, 2].max()) + SLAB_MARGIN_MM)
     reasons: list[str] = []
     out: dict = {"wg_angle_deg": float(wg_angle_deg), "depth_tolerance_mm": tol}
 
@@ -94,12 +108,24 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
         )
 
     touching: dict[str, dict] = {}
-    wg = {name: to_manifold(*meshes[name], name) for name in WG_PARTS if name in meshes}
+    names = [name for name in WG_PARTS if name in meshes]
+    fs_wg = None
+    if names:
+        z_wg = np.concatenate([np.asarray(meshes[n][0], dtype=float)[:, 2] for n in names])
+        fs_wg = slab_manifold(fs_whole, float(z_wg.min()) - SLAB_MARGIN_MM, float(z_wg.max()) + SLAB_MARGIN_MM)
+    r_cs = float(np.hypot(V_cs[:, 0], V_cs[:, 1]).min())
+    r_fs = _min_radius(fs_wg) if fs_wg is not None else 0.0
+    wg = {name: to_manifold(*meshes[name], name) for name in names}
     for name, part in wg.items():
+        V = np.asarray(meshes[name][0], dtype=float)
+        r_part = float(np.hypot(V[:, 0], V[:, 1]).max())
         row = {}
-        for other, solid in (("circular_spline", cs), ("flexspline", fs)):
+        for other, solid, r_other in (("circular_spline", cs, r_cs), ("flexspline", fs_wg, r_fs)):
             if other == "flexspline" and name == "bearing_outer_race":
                 continue  # the press fit, below
+            if r_part < r_other or solid is None:  # inside the other's innermost vertex: apart by radii
+                row[other] = {"volume_mm3": 0.0, "depth_mm": 0.0, "radial_gap_mm": r_other - r_part}
+                continue
             inter = part ^ solid
             row[other] = {"volume_mm3": float(inter.volume()), "depth_mm": overlap_depth(inter)}
             if row[other]["depth_mm"] > tol:
@@ -114,7 +140,8 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
     if "bearing_outer_race" in wg and reference is not None:
         at, expected = reference
         z_min = summary.get("fs_model_z_min_mm")
-        modelled = fs if z_min is None else fs.trim_by_plane((0.0, 0.0, 1.0), float(z_min))
+        assert fs_wg is not None
+        modelled = fs_wg if z_min is None else fs_wg.trim_by_plane((0.0, 0.0, 1.0), float(z_min))
         volume = float((wg["bearing_outer_race"] ^ modelled).volume())
         floor = press_fit_floor(meshes["bearing_outer_race"], tol)
         allowed = max(PRESS_FIT_REL * expected, floor)
