@@ -44,11 +44,15 @@ def test_vertices_a_micrometre_apart_stay_apart():
 def test_the_elliptical_inner_race_of_a_template_meshes_closed():
     """cup-17-120's mounted inner race at its export deflection: its end face's nodes missed the
     shared edges by 3.6e-15 mm, and ``hdcad build --check`` stopped at the 3D check."""
-    from hdcad.pipeline import build_solids, design_drive, export_deflections
+    from hdcad.cad.wave_generator import bearing_parts
+    from hdcad.pipeline import design_drive, export_deflections
 
     design = design_drive(TEMPLATES / "cup-17-120.yaml")
-    built = build_solids(design, check=False, balls=False, cage=False)
-    race = built.parts["bearing_inner_race"]
+    dims = design.dimensions
+    z_mid = dims.cup.cup_length - 0.5 * dims.cup.face_width  # as hdcad build places the bearing
+    race = bearing_parts(design.wg_curve, dims.bearing.outer_diameter, dims.bearing, z_mid, balls=False)[
+        "bearing_inner_race"
+    ]
     lin = export_deflections(design, ["bearing_inner_race"])["bearing_inner_race"]
     V, F = tessellate(race, lin, math.radians(design.spec.mesh.angular_deflection_deg))
     assert is_closed_oriented(F)
