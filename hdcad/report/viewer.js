@@ -533,7 +533,8 @@
         bits.push(frame.t > 0 ? `between frames ${frame.k0 + 1}–${frame.k1 + 1} of ${A.length}` : `frame ${frame.k0 + 1} of ${A.length}`);
       }
       if (quality.current && quality.current < quality.still - 1e-3) {
-        bits.push(`moving: ${Math.round(100 * quality.current / dpr)} % resolution${$('edges').checked ? ', no edges' : ''}`);
+        bits.push(`moving: ${Math.round(100 * quality.current / dpr)} % resolution` +
+          `${motionMeshes ? ', coarser meshes' : ''}${$('edges').checked ? ', no edges' : ''}`);
       }
       $('readout').textContent = bits.join(' · ');
     }
