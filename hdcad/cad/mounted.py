@@ -76,6 +76,7 @@ from OCP.TopoDS import TopoDS, TopoDS_Solid
 
 from ..design.bearing import BearingDimensions
 from ..design.cup import CupDimensions
+from ..design.names import WAVE_GENERATOR_PARTS
 from ..errors import KernelError, SpecError
 from ..theory.coning import ConingLaw, local_curve
 from ..theory.kinematics import PitchCurve
@@ -583,14 +584,7 @@ def turned(shape: bd.Shape, angle: float) -> bd.Shape:
 # The assembly as mounted
 # --------------------------------------------------------------------------------------------
 
-WG_PART_NAMES = (
-    "wave_generator_cam",
-    "wave_generator_retainer",
-    "bearing_outer_race",
-    "bearing_inner_race",
-    "bearing_balls",
-    "bearing_cage",
-)
+WG_PART_NAMES = WAVE_GENERATOR_PARTS
 """The parts that turn with the wave generator."""
 
 

@@ -24,6 +24,7 @@ from collections.abc import Mapping
 import manifold3d
 import numpy as np
 
+from ..design.names import WAVE_GENERATOR_PARTS
 from .check2d import ARCSEC
 from .manifolds import overlap_depth, rotate_z, slab_manifold, to_manifold
 
@@ -33,15 +34,6 @@ PRESS_FIT_REL = 0.05
 """Largest relative difference of the mounted press fit from the 3D check's."""
 NUMERICAL_SEAT_FRACTION = 0.01
 """The press-fit floor: a layer of the mesh tolerance over this fraction of the race's seat."""
-WG_PARTS = (
-    "wave_generator_cam",
-    "wave_generator_retainer",
-    "bearing_outer_race",
-    "bearing_inner_race",
-    "bearing_balls",
-    "bearing_cage",
-)
-"""The parts that turn with the WG input, as :func:`hdcad.cad.mounted.mounted_parts` names them."""
 
 
 SLAB_MARGIN_MM = 0.1
@@ -108,7 +100,7 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
         )
 
     touching: dict[str, dict] = {}
-    names = [name for name in WG_PARTS if name in meshes]
+    names = [name for name in WAVE_GENERATOR_PARTS if name in meshes]
     fs_wg = None
     if names:
         z_wg = np.concatenate([np.asarray(meshes[n][0], dtype=float)[:, 2] for n in names])

@@ -48,6 +48,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..design.names import WAVE_GENERATOR_PARTS as DRIVE_WG_PARTS
 from ..errors import SpecError
 from ..fileio import write_text_atomic
 
@@ -362,17 +363,7 @@ def motion_deflection(part: str) -> tuple[float, float] | None:
     return None if part in TOOTHED_PARTS else MOTION_SMOOTH_DEFLECTION
 
 
-WAVE_GENERATOR_PARTS = frozenset(
-    {
-        "wave_generator_cam",
-        "wave_generator_retainer",
-        "bearing_outer_race",
-        "bearing_inner_race",
-        "bearing_balls",
-        "bearing_cage",
-        "coupling",
-    }
-)
+WAVE_GENERATOR_PARTS = frozenset(DRIVE_WG_PARTS) | {"coupling"}
 """The parts that turn with the WG input (the kit's coupling is on the input shaft)."""
 
 
