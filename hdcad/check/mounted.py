@@ -101,12 +101,12 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
 
     touching: dict[str, dict] = {}
     names = [name for name in WAVE_GENERATOR_PARTS if name in meshes]
-    fs_wg = None
+    fs_wg, r_fs = fs_whole, math.inf  # the FS's bore in the WG's z range (only read with WG parts)
     if names:
         z_wg = np.concatenate([np.asarray(meshes[n][0], dtype=float)[:, 2] for n in names])
         fs_wg = slab_manifold(fs_whole, float(z_wg.min()) - SLAB_MARGIN_MM, float(z_wg.max()) + SLAB_MARGIN_MM)
+        r_fs = _min_radius(fs_wg)
     r_cs = float(np.hypot(V_cs[:, 0], V_cs[:, 1]).min())
-    r_fs = _min_radius(fs_wg) if fs_wg is not None else 0.0
     wg = {name: to_manifold(*meshes[name], name) for name in names}
     for name, part in wg.items():
         V = np.asarray(meshes[name][0], dtype=float)
@@ -115,7 +115,7 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
         for other, solid, r_other in (("circular_spline", cs, r_cs), ("flexspline", fs_wg, r_fs)):
             if other == "flexspline" and name == "bearing_outer_race":
                 continue  # the press fit, below
-            if r_part < r_other or solid is None:  # inside the other's innermost vertex: apart by radii
+            if r_part < r_other:  # inside the other's innermost vertex: apart by radii
                 row[other] = {"volume_mm3": 0.0, "depth_mm": 0.0, "radial_gap_mm": r_other - r_part}
                 continue
             inter = part ^ solid
@@ -132,7 +132,6 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
     if "bearing_outer_race" in wg and reference is not None:
         at, expected = reference
         z_min = summary.get("fs_model_z_min_mm")
-        assert fs_wg is not None
         modelled = fs_wg if z_min is None else fs_wg.trim_by_plane((0.0, 0.0, 1.0), float(z_min))
         volume = float((wg["bearing_outer_race"] ^ modelled).volume())
         floor = press_fit_floor(meshes["bearing_outer_race"], tol)
@@ -156,8 +155,7 @@ def check_mounted_assembly(meshes: Mapping[str, Mesh], check_3d: Mapping, wg_ang
 
     # engagement: turned past its largest play by the check's nudge, the FS must meet the CS
     play = float(summary.get("max_play_along_face_arcsec") or 0.0)
-    r_tip = float(np.hypot(*np.asarray(meshes["circular_spline"][0], dtype=float)[:, :2].T).min())
-    nudge = max(20.0, 2.0 * tol / r_tip / ARCSEC)
+    nudge = max(20.0, 2.0 * tol / r_cs / ARCSEC)  # r_cs: the CS tip circle, its innermost vertex
     proof = {"turn_arcsec": play + nudge, "play_arcsec": play, "nudge_arcsec": nudge}
     for side, sign in (("ccw", +1.0), ("cw", -1.0)):
         inter = rotate_z(fs, sign * (play + nudge) * ARCSEC) ^ cs

@@ -185,7 +185,6 @@ class Animation:
 
     def __post_init__(self) -> None:
         a = np.asarray(self.wg_angle_deg, dtype=float).reshape(-1)
-        V = np.asarray(self.vertices, dtype=float)
         where = f"animation[{self.part}]"
         if a.size < 2 or not np.all(np.isfinite(a)) or np.any(np.diff(a) <= 0.0):
             raise SpecError(
@@ -199,25 +198,22 @@ class Animation:
                 key=f"{where}.wg_angle_deg",
                 value=(float(a[0]), float(a[-1])),
             )
-        if V.ndim != 3 or V.shape[0] != a.size or V.shape[2] != 3:
-            raise SpecError(
-                f"vertices must be (k, n, 3) with k = {a.size} angles", key=f"{where}.vertices", value=V.shape
-            )
-        if not np.all(np.isfinite(V)):
-            raise SpecError("frames must be finite", key=f"{where}.vertices", value="non-finite")
         object.__setattr__(self, "wg_angle_deg", a)
-        object.__setattr__(self, "vertices", V)
+        object.__setattr__(self, "vertices", _checked_frames(self.vertices, a.size, f"{where}.vertices"))
         if self.motion_vertices is not None:
-            M = np.asarray(self.motion_vertices, dtype=float)
-            if M.ndim != 3 or M.shape[0] != a.size or M.shape[2] != 3:
-                raise SpecError(
-                    f"motion_vertices must be (k, n, 3) with k = {a.size} angles",
-                    key=f"{where}.motion_vertices",
-                    value=M.shape,
-                )
-            if not np.all(np.isfinite(M)):
-                raise SpecError("frames must be finite", key=f"{where}.motion_vertices", value="non-finite")
+            M = _checked_frames(self.motion_vertices, a.size, f"{where}.motion_vertices")
             object.__setattr__(self, "motion_vertices", M)
+
+
+def _checked_frames(frames, k: int, key: str) -> np.ndarray:
+    """(k, n, 3) float frames, or SpecError naming ``key``."""
+    V = np.asarray(frames, dtype=float)
+    name = key.rsplit(".", 1)[-1]
+    if V.ndim != 3 or V.shape[0] != k or V.shape[2] != 3:
+        raise SpecError(f"{name} must be (k, n, 3) with k = {k} angles", key=key, value=V.shape)
+    if not np.all(np.isfinite(V)):
+        raise SpecError("frames must be finite", key=key, value="non-finite")
+    return V
 
 
 class Chart(NamedTuple):
@@ -731,6 +727,17 @@ class _Buffer:
         return base64.b64encode(gzip.compress(b"".join(self.parts), compresslevel=6, mtime=0)).decode("ascii")
 
 
+def _mesh_json(V: np.ndarray, F: np.ndarray, buf: _Buffer) -> dict:
+    """A mesh's counts and its arrays in the buffer (Float32 vertices, Uint16 or Uint32 indices)."""
+    n = V.shape[0]
+    return {
+        "vertex_count": n,
+        "triangle_count": int(F.shape[0]),
+        "vertices": buf.add(V, "f32"),
+        "faces": buf.add(F, "u16" if n <= 65536 else "u32"),
+    }
+
+
 def _encode_animation(part: str, angles: np.ndarray, frames: np.ndarray, rest: np.ndarray, buf: _Buffer) -> dict:
     """Frames as Int16 multiples of one step, of the moving vertices and changing coordinates only,
     each frame stored as its difference from the one before (modulo 2¹⁶: the viewer's running sum
@@ -982,27 +989,10 @@ def write_report_html(
     buf = _Buffer()
     parts_json = []
     for m in meshes:
-        n = m.vertices.shape[0]
-        parts_json.append(
-            {
-                "name": m.name,
-                "label": m.label,
-                "group": m.group,
-                "colour": list(m.colour_rgb),
-                "vertex_count": n,
-                "triangle_count": int(m.faces.shape[0]),
-                "vertices": buf.add(m.vertices, "f32"),
-                "faces": buf.add(m.faces, "u16" if n <= 65536 else "u32"),
-            }
-        )
+        part = {"name": m.name, "label": m.label, "group": m.group, "colour": list(m.colour_rgb)}
+        parts_json.append({**part, **_mesh_json(m.vertices, m.faces, buf)})
         if m.motion_vertices is not None and m.motion_faces is not None:
-            nm = m.motion_vertices.shape[0]
-            parts_json[-1]["motion"] = {
-                "vertex_count": nm,
-                "triangle_count": int(m.motion_faces.shape[0]),
-                "vertices": buf.add(m.motion_vertices, "f32"),
-                "faces": buf.add(m.motion_faces, "u16" if nm <= 65536 else "u32"),
-            }
+            parts_json[-1]["motion"] = _mesh_json(m.motion_vertices, m.motion_faces, buf)
     anim_json = []
     for a in anims:
         if a.part not in by_name:
