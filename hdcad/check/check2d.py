@@ -311,7 +311,7 @@ class MeshingCheck2D:
             row = {"wg_angle_deg": math.degrees(phis[j])}
             for name, play, sign in (("ccw", ccw[j], +1), ("cw", cw[j], -1)):
                 turn = sign * (max(play, 0.0) + s.nudge_arcsec * ARCSEC)
-                row[f"overlap_{name}_mm2"] = self.overlap_area(phis[j], turn) if math.isfinite(play) else 0.0
+                row[f"overlap_{name}_mm2"] = self.overlap_area(float(phis[j]), turn) if math.isfinite(play) else 0.0
             nudges.append(row)
         return self._report(phis, areas, clearances, ccw, cw, penetration, nudges)
 

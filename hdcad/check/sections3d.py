@@ -116,14 +116,16 @@ class SectionAnalysis:
 
 def ranges(zs, flags) -> list[list[float]]:
     """[z_start, z_end] runs where flags hold (zs increasing)."""
-    out, start, prev = [], None, None
+    out: list[list[float]] = []
+    start = prev = 0.0
+    inside = False
     for z, f in zip(zs, flags):
-        if f and start is None:
-            start = z
-        if not f and start is not None:
+        if f and not inside:
+            start, inside = z, True
+        if not f and inside:
             out.append([start, prev])
-            start = None
+            inside = False
         prev = z
-    if start is not None:
+    if inside:
         out.append([start, prev])
     return out

@@ -11,6 +11,8 @@ with its default bottom clearance, as the tooth generator makes it.
 
 from __future__ import annotations
 
+from typing import Any
+
 from ..design.drive import drive_dimensions
 from ..errors import SpecError
 from ..theory.tooth import fs_root_height
@@ -108,7 +110,7 @@ def check_parts(spec) -> None:
     params = spec.profile_parameters()
     # a printed cup's wall in whole lines is judged with the teeth (the design), so that a drive too
     # fine to print is refused for its module first, not for the rim that follows from it
-    options = {**spec.dimension_options(), "wall_line_width": None}
+    options: dict[str, Any] = {**spec.dimension_options(), "wall_line_width": None}
     try:
         drive_dimensions(
             params, nominal_fs_root_diameter(params, spec.root_clearance()), 2.0 * params.cs_root_radius, **options
