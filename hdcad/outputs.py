@@ -44,22 +44,21 @@ def write_profiles(design, folder: Path, formats: Set[str]) -> dict[str, Path]:
     return written
 
 
-def write_drawings(design, built, folder: Path) -> dict[str, Path]:
+def write_drawings(design, parts: dict, folder: Path) -> dict[str, Path]:
     """The shop sheets of the machined parts (FS, CS, cam and, when the cam has one, the bearing's
     retaining plate): ``<part>_drawing.svg`` and ``.pdf``, each with a front view, a full section,
     the dimensions with their ISO 286 fits, the tooth data (and the FS sections of a
-    coning-compensated tooth), the material and the title block."""
+    coning-compensated tooth), the material and the title block.
+
+    ``parts``: the built solids by part name (those of :data:`MACHINED_PARTS` it has are drawn)."""
     from .cad.views import standard_views
     from .design.fits import drive_fits
+    from .design.names import MACHINED_PARTS, TOOTHED_PARTS
     from .drawing.profiles import tooth_data_for
-    from .drawing.sheets import MACHINED_PARTS, TOOTHED_PARTS, write_drive_sheets
+    from .drawing.sheets import write_drive_sheets
     from .pipeline import part_material
 
-    views = {
-        p: standard_views(built.parts[p], axial_lines=p not in TOOTHED_PARTS)
-        for p in MACHINED_PARTS
-        if p in built.parts
-    }
+    views = {p: standard_views(parts[p], axial_lines=p not in TOOTHED_PARTS) for p in MACHINED_PARTS if p in parts}
     tooth = {
         "flexspline": tooth_data_for(design.params, design.fs.outline),
         "circular_spline": tooth_data_for(design.params, design.cs.outline),

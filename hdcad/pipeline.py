@@ -746,6 +746,7 @@ def build(
     wg_angle_deg: float | None = None,
     formats=None,
     keep_existing: bool = False,
+    background: bool | None = None,
 ) -> BuildResult:
     """Build every solid once, write the files and report.json to ``out_root/<name>/``.
 
@@ -764,25 +765,23 @@ def build(
         formats: the output formats to write (default ``outputs.formats``).
         keep_existing: keep the files of an earlier build that this one does not write (``hdcad
             report`` renews report.html and report.json beside the other files).
+        background: write the tooth profiles, the drawings and the STEP files in a second process
+            while this one meshes, checks and writes the rest (:mod:`hdcad.background`; default: on
+            a machine with two cores or more). The files are the same either way.
     Raises:
         KernelError: a kernel step failed (says what was being built and a hint).
         SpecError: the output folder cannot be written.
     """
-    from .cad.export import tessellate_parts, write_step_files
+    from .background import BackgroundJobs
+    from .cad.export import tessellate_parts
     from .cad.mounted import bearing_as_bought, mounted_parts
+    from .cad.transport import pack_shapes
     from .check.mounted import check_mounted_assembly
     from .design.fits import drive_fits, fits_document, retention_tolerances
+    from .design.names import MACHINED_PARTS
     from .fileio import staged_folder, write_text_atomic
     from .mesh.files import write_3mf, write_stl
-    from .outputs import (
-        bill_of_materials,
-        part_properties,
-        printed_parts,
-        write_drawings,
-        write_plates,
-        write_profiles,
-        write_report_html,
-    )
+    from .outputs import bill_of_materials, part_properties, printed_parts, write_plates, write_report_html
     from .report.document import report_document
 
     def stage(name: str) -> None:
@@ -797,65 +796,78 @@ def build(
     timings: dict[str, float] = {}
     report_2d = report_3d = None
     t_start = time.perf_counter()
-    if check:
-        stage("2D check")
-        t0 = time.perf_counter()
-        report_2d = check_2d(design)
-        timings["check_2d"] = time.perf_counter() - t0
-        checks["check_2d"] = report_2d["summary"]
-        if not report_2d["summary"]["passed"]:
-            failures.append(f"2D check: {report_2d['summary']['reason']}")
-    stage("solids")
-    t0 = time.perf_counter()
-    built = build_solids(design)
-    timings["solids"] = time.perf_counter() - t0
-    dims = design.dimensions
-    wg_angle = spec.outputs.assembly_wg_angle_deg if wg_angle_deg is None else float(wg_angle_deg)
-    mounted_timings: dict = {}
-    mounted: dict = {}
-    part_files = dict(built.parts)
-    if formats & {"step", "stl", "3mf"}:  # the files: the assembly as mounted, the bearing as bought
-        stage("mounted assembly")
-        t0 = time.perf_counter()
-        mounted = mounted_parts(design, built, math.radians(wg_angle), timings=mounted_timings)
-        bought = bearing_as_bought(dims.bearing, dims.z_wave_generator)
-        part_files = {
-            name: bought.get(name, shape) if name in BEARING_PARTS else shape for name, shape in built.parts.items()
-        }
-        timings["mounted"] = time.perf_counter() - t0
-    printable = printed_parts(design, built) if "3mf" in formats else []
-    mesh_names = list(part_files) if "stl" in formats else printable
-    angular = math.radians(spec.mesh.angular_deflection_deg)
-    stage("meshes")
-    t0 = time.perf_counter()
-    deflections = export_deflections(design, mesh_names)
-    meshes, mesh_info = tessellate_parts({n: part_files[n] for n in mesh_names}, deflections, angular, built.lofted)
-    # the 3D check reads the bearing races as mounted on the cam: those meshes, not the bought ones
-    check_meshes_in = {n: m for n, m in meshes.items() if n not in BEARING_PARTS}
-    if check:
-        races = [
-            n
-            for n in ("bearing_outer_race", "bearing_inner_race", "wave_generator_retainer")
-            if n in built.parts and n not in check_meshes_in
-        ]
-        made, _ = tessellate_parts(
-            {n: built.parts[n] for n in races}, export_deflections(design, races), angular, built.lofted
-        )
-        check_meshes_in.update(made)
-    assembly_meshes = None
-    if mounted and ("3mf" in formats or check):  # assembly.3mf, the mounted-assembly check
-        assembly_meshes = mounted_meshes(design, built, mounted, check_meshes_in, math.radians(wg_angle), angular)
-    timings["tessellate"] = time.perf_counter() - t0
     kept: tuple[str, ...] = ()
     if keep_existing and target.is_dir():
         kept = tuple(p.name for p in target.iterdir() if p.name not in ("report.json", "report.html"))
-    with staged_folder(target, keep=("figures", *kept)) as folder:
+    # the jobs' block is left (its running job waited for) before the staging folder is removed
+    with staged_folder(target, keep=("figures", *kept)) as folder, BackgroundJobs(background) as jobs:
         files: dict[str, Path] = {}
+        side: dict[str, Any] = {}  # stage → its job's future: (files written, seconds)
+        if formats & {"dxf", "svg"}:
+            stage("tooth profiles")
+            side["profiles"] = jobs.submit("writing the tooth profiles", _profiles_job, design, folder, formats)
+        if check:
+            stage("2D check")
+            t0 = time.perf_counter()
+            report_2d = check_2d(design)
+            timings["check_2d"] = time.perf_counter() - t0
+            checks["check_2d"] = report_2d["summary"]
+            if not report_2d["summary"]["passed"]:
+                failures.append(f"2D check: {report_2d['summary']['reason']}")
+        stage("solids")
+        t0 = time.perf_counter()
+        built = build_solids(design)
+        timings["solids"] = time.perf_counter() - t0
+
+        def shipped(parts: dict) -> dict:
+            return pack_shapes(parts) if jobs.enabled else parts
+
+        if "drawings" in formats:
+            stage("shop drawings")
+            drawn = {p: built.parts[p] for p in MACHINED_PARTS if p in built.parts}
+            side["drawings"] = jobs.submit("drawing the shop sheets", _drawings_job, design, shipped(drawn), folder)
+        dims = design.dimensions
+        wg_angle = spec.outputs.assembly_wg_angle_deg if wg_angle_deg is None else float(wg_angle_deg)
+        mounted_timings: dict = {}
+        mounted: dict = {}
+        part_files = dict(built.parts)
+        if formats & {"step", "stl", "3mf"}:  # the files: the assembly as mounted, the bearing as bought
+            stage("mounted assembly")
+            t0 = time.perf_counter()
+            mounted = mounted_parts(design, built, math.radians(wg_angle), timings=mounted_timings)
+            bought = bearing_as_bought(dims.bearing, dims.z_wave_generator)
+            part_files = {
+                name: bought.get(name, shape) if name in BEARING_PARTS else shape for name, shape in built.parts.items()
+            }
+            timings["mounted"] = time.perf_counter() - t0
         if "step" in formats:
             stage("STEP files")
-            t0 = time.perf_counter()
-            files.update(write_step_files(part_files, folder, assembly_parts=mounted))
-            timings["step"] = time.perf_counter() - t0
+            side["step"] = jobs.submit(
+                "writing the STEP files", _step_job, shipped(part_files), shipped(mounted), folder
+            )
+        printable = printed_parts(design, built) if "3mf" in formats else []
+        mesh_names = list(part_files) if "stl" in formats else printable
+        angular = math.radians(spec.mesh.angular_deflection_deg)
+        stage("meshes")
+        t0 = time.perf_counter()
+        deflections = export_deflections(design, mesh_names)
+        meshes, mesh_info = tessellate_parts({n: part_files[n] for n in mesh_names}, deflections, angular, built.lofted)
+        # the 3D check reads the bearing races as mounted on the cam: those meshes, not the bought ones
+        check_meshes_in = {n: m for n, m in meshes.items() if n not in BEARING_PARTS}
+        if check:
+            races = [
+                n
+                for n in ("bearing_outer_race", "bearing_inner_race", "wave_generator_retainer")
+                if n in built.parts and n not in check_meshes_in
+            ]
+            made, _ = tessellate_parts(
+                {n: built.parts[n] for n in races}, export_deflections(design, races), angular, built.lofted
+            )
+            check_meshes_in.update(made)
+        assembly_meshes = None
+        if mounted and ("3mf" in formats or check):  # assembly.3mf, the mounted-assembly check
+            assembly_meshes = mounted_meshes(design, built, mounted, check_meshes_in, math.radians(wg_angle), angular)
+        timings["tessellate"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         if "stl" in formats:
             stage("STL files")
@@ -867,16 +879,6 @@ def build(
             stage("print plates")
             files.update(write_plates(design, meshes, printable, folder))
         timings["mesh_files"] = time.perf_counter() - t0
-        if formats & {"dxf", "svg"}:
-            stage("tooth profiles")
-            t0 = time.perf_counter()
-            files.update(write_profiles(design, folder, formats))
-            timings["profiles"] = time.perf_counter() - t0
-        if "drawings" in formats:
-            stage("shop drawings")
-            t0 = time.perf_counter()
-            files.update(write_drawings(design, built, folder))
-            timings["drawings"] = time.perf_counter() - t0
         if check:
             stage("3D check")
             t0 = time.perf_counter()
@@ -904,6 +906,12 @@ def build(
                 timings["mesh_checks"] = time.perf_counter() - t0
                 if not checks["meshes"]["summary"]["passed"]:
                     failures.append(f"mesh check: {checks['meshes']['summary']['reason']}")
+        t0 = time.perf_counter()
+        for name, future in side.items():  # the background jobs' files (their own seconds)
+            written, timings[name] = jobs.result(future)
+            files.update(written)
+        if jobs.enabled and side:
+            timings["background_wait"] = time.perf_counter() - t0
         names = sorted(set(files) | {k for k in kept if (target / k).is_file()}) + (
             ["report.html"] if "html" in formats else []
         )
@@ -932,6 +940,33 @@ def build(
         timings["total"] = time.perf_counter() - t_start  # report.json has every stage, the HTML's too
         write_text_atomic(folder / "report.json", report_text(report))
     return BuildResult(report, target, not failures, failures)
+
+
+def _profiles_job(design: DriveDesign, folder: Path, formats) -> tuple[dict[str, Path], float]:
+    """Background job of :func:`build`: the tooth profiles (their files, seconds)."""
+    from .outputs import write_profiles
+
+    t0 = time.perf_counter()
+    return write_profiles(design, folder, formats), time.perf_counter() - t0
+
+
+def _drawings_job(design: DriveDesign, parts: dict, folder: Path) -> tuple[dict[str, Path], float]:
+    """Background job of :func:`build`: the shop drawings of ``parts`` (solids, or packed solids)."""
+    from .cad.transport import unpack_shapes
+    from .outputs import write_drawings
+
+    t0 = time.perf_counter()
+    return write_drawings(design, unpack_shapes(parts), folder), time.perf_counter() - t0
+
+
+def _step_job(parts: dict, mounted: dict, folder: Path) -> tuple[dict[str, Path], float]:
+    """Background job of :func:`build`: one STEP per part and the mounted ``assembly.step``."""
+    from .cad.export import write_step_files
+    from .cad.transport import unpack_shapes
+
+    t0 = time.perf_counter()
+    written = write_step_files(unpack_shapes(parts), folder, assembly_parts=unpack_shapes(mounted) or None)
+    return written, time.perf_counter() - t0
 
 
 def mounted_meshes(design: DriveDesign, built, mounted: dict, known: dict, wg_angle: float, angular: float) -> dict:

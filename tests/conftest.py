@@ -1,5 +1,6 @@
 import functools
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -8,6 +9,11 @@ from hdcad.spec import load_spec
 from hdcad.theory.conjugate import solve_flanks
 from hdcad.theory.involute import CsToothSpace
 from hdcad.theory.kinematics import PitchCurve
+
+# The suite's two xdist workers keep both cores busy, so a build's background process would only
+# add its start-up: builds run in one process here (and in the command lines the tests start),
+# except the paper build below, which runs as a user's `hdcad build` does (hdcad.background).
+os.environ["HDCAD_BACKGROUND"] = "0"
 
 
 @pytest.fixture(scope="session")
@@ -83,8 +89,9 @@ def _counting(f, key: str, calls: dict):
 
 @pytest.fixture(scope="session")
 def paper_build_run(tmp_path_factory):
-    """`hdcad build -o OUT --check --angles-3d 12` through the command line's main, in this process,
-    with every solid builder counted: (the design's folder, :class:`BuildRun`)."""
+    """`hdcad build -o OUT --check --angles-3d 12` through the command line's main, in this process
+    (profiles, drawings and STEP files in the background process, as by default), with every solid
+    builder counted: (the design's folder, :class:`BuildRun`)."""
     import contextlib
     import importlib
     import io
@@ -94,6 +101,7 @@ def paper_build_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("paper-build")
     calls: dict[str, int] = {}
     with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("HDCAD_BACKGROUND", "1")
         for module_name, names in BUILDERS.items():
             module = importlib.import_module(module_name)
             for name in names:

@@ -389,16 +389,62 @@ def test_failed_export_leaves_no_partial_files(drive, built_drive, tmp_path, mon
     monkeypatch.setattr(profiles, "write_profile_dxf", second_fails)
     target = tmp_path / drive.name
     with pytest.raises(KernelError):
-        pipeline.build(drive, tmp_path, formats=("dxf",))
+        pipeline.build(drive, tmp_path, formats=("dxf",), background=False)  # the patch is in this process
     assert calls and calls[0].exists() is False  # the first profile was written, then removed with its stage
     assert not target.exists()
     assert list(tmp_path.iterdir()) == []  # no staging folder left behind
     target.mkdir()
     (target / "keep.txt").write_text("old")
     with pytest.raises(KernelError):
-        pipeline.build(drive, tmp_path, formats=("dxf",))
+        pipeline.build(drive, tmp_path, formats=("dxf",), background=False)
     assert sorted(p.name for p in target.iterdir()) == ["keep.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == [drive.name]
+
+
+def _step_body(path):
+    """A STEP file's DATA section as (text between numbers, numbers): −0. and 0. are one number."""
+    import re
+
+    data = path.read_text().split("DATA;", 1)[1]
+    number = re.compile(r"-?\d+\.\d*(?:E[-+]?\d+)?")
+    return number.sub("#", data), [float(x) for x in number.findall(data)]
+
+
+def _dxf_body(path):
+    """A DXF's BLOCKS and ENTITIES sections as (group code, value) pairs with the handles masked
+    (ezdxf numbers its objects in an order that depends on what the process wrote before)."""
+    lines = path.read_text().splitlines()
+    pairs = [(int(code), value) for code, value in zip(lines[0::2], lines[1::2])]
+    out, section = [], None
+    for i, (code, value) in enumerate(pairs):
+        if code == 2 and i > 0 and pairs[i - 1] == (0, "SECTION"):
+            section = value
+        if section in ("BLOCKS", "ENTITIES"):
+            handle = code in (5, 105, 1005) or 320 <= code <= 369
+            out.append((code, "#" if handle else value))
+    assert out, path
+    return out
+
+
+def test_background_files_equal_the_files_written_in_this_process(drive, built_drive, exported, tmp_path):
+    """The paper build wrote its profiles and STEP files in the background process (the default,
+    from solids sent across by hdcad.cad.transport): the same files as written here, in this process,
+    from this module's own build of the same design."""
+    from hdcad.cad.export import write_step_files
+    from hdcad.outputs import write_profiles
+
+    _, files, report = exported
+    assert {"profiles", "drawings", "step", "background_wait"} <= set(report["seconds"])
+    here = write_profiles(drive, tmp_path, {"dxf", "svg"})
+    for name, path in here.items():
+        if name.endswith(".svg"):
+            assert path.read_bytes() == files[name].read_bytes(), name
+        else:
+            assert _dxf_body(path) == _dxf_body(files[name]), name
+    made = ("flexspline", "circular_spline", "wave_generator_cam", "wave_generator_retainer")
+    steps = write_step_files({n: built_drive.parts[n] for n in made}, tmp_path)
+    for name in made:
+        assert _step_body(steps[f"{name}.step"]) == _step_body(files[f"{name}.step"]), name
 
 
 # ---- kernel errors ----

@@ -54,6 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..design.drive import DriveDimensions
+from ..design.names import TOOTHED_PARTS
 from ..theory.coning import SECTIONS, ConingLaw, coning_for, local_curve, section_heights
 from ..theory.kinematics import PitchCurve
 from ..theory.parameters import ProfileParameters
@@ -121,7 +122,6 @@ def settings_for(spec, angles: int | None = None, **changes) -> Check3DSettings:
     return dataclasses.replace(base, **changes)
 
 
-TOOTHED_PARTS = ("flexspline", "circular_spline")
 WG_PARTS = ("wave_generator_cam", "bearing_outer_race", "bearing_inner_race")
 """The wave-generator parts that can reach the FS or the CS (balls and cage sit between the races)."""
 RETAINER = "wave_generator_retainer"

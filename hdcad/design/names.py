@@ -11,3 +11,9 @@ WAVE_GENERATOR_PARTS = (
     "bearing_cage",
 )
 """The drive's parts that turn with the wave generator's input."""
+
+TOOTHED_PARTS = ("flexspline", "circular_spline")
+"""The drive's toothed parts."""
+
+MACHINED_PARTS = ("flexspline", "circular_spline", "wave_generator_cam", "wave_generator_retainer")
+"""The parts made to a drawing (the bearing is bought)."""

@@ -68,6 +68,7 @@ from ..design.materials import (
     WAVE_GENERATOR_MATERIAL,
     material,
 )
+from ..design.names import MACHINED_PARTS, TOOTHED_PARTS
 from ..errors import SpecError
 from ..fileio import write_text_atomic
 from ..theory.wave import offset_outline, offset_pitch_curve
@@ -88,10 +89,8 @@ ARROW = (3.0, 1.0)
 """Arrowhead length and width [mm] (ISO 129-1: filled, about 15°)."""
 HATCH_SPACING = 1.5
 """Distance between hatching lines [mm on paper] (ISO 128-50)."""
-MACHINED_PARTS = ("flexspline", "circular_spline", "wave_generator_cam", "wave_generator_retainer")
-"""The parts that get a sheet (the retaining plate only when the cam has one: :func:`drive_sheet_parts`)."""
-TOOTHED_PARTS = ("flexspline", "circular_spline")
-"""The parts with teeth (tooth data, ISO 2203 sections without tooth lines beyond the cut)."""
+# MACHINED_PARTS get a sheet (the retaining plate only when the cam has one: drive_sheet_parts);
+# TOOTHED_PARTS get tooth data and ISO 2203 sections without tooth lines beyond the cut.
 PART_TITLES = {
     "flexspline": "Flexspline",
     "circular_spline": "Circular spline",

@@ -48,6 +48,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..design.names import TOOTHED_PARTS
 from ..design.names import WAVE_GENERATOR_PARTS as DRIVE_WG_PARTS
 from ..errors import SpecError
 from ..fileio import write_text_atomic
@@ -300,8 +301,6 @@ def report_value(report: Mapping, key: str) -> Any:
 
 
 # ---- display meshes ----
-
-TOOTHED_PARTS = ("flexspline", "circular_spline")
 
 PART_LABELS = {
     "flexspline": "Flexspline",
