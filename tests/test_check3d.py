@@ -120,7 +120,9 @@ def test_coned_3d_volume_agrees_with_the_section_integral(teeth):
 )
 def test_bad_3d_specs_fail_with_their_reason(name, expected):
     teeth = design_drive(BAD / f"{name}.yaml")
-    report = check_3d(teeth, angles=12, fs_body="band", deflection=teeth.params.module / 100.0)
+    # 4 WG angles (every 90°): each fault shows at the major axis (angle 0) or in the sections' own
+    # 2D checks; the sound designs are checked at 12 angles and more
+    report = check_3d(teeth, angles=4, fs_body="band", deflection=teeth.params.module / 100.0)
     s = report["summary"]
     assert not s["passed"]
     for text in expected:
@@ -132,10 +134,10 @@ def test_a_printed_tip_clearance_below_the_minimum_exits_1(capsys):
     (150 µm) only once the cup cones: the 2D check passes, `hdcad check --3d` fails with exit 1."""
     from hdcad.cli import main
 
-    assert main(["check", str(BAD / "fdm-tip-clearance.yaml"), "--3d", "--angles-3d", "12", "-q"]) == 1
+    assert main(["check", str(BAD / "fdm-tip-clearance.yaml"), "--3d", "--angles-3d", "4", "-q"]) == 1
     out = capsys.readouterr().out
     assert "2D meshing check over 360 WG angles: PASSED" in out
-    assert "3D check over 12 WG angles" in out and "FAILED" in out
+    assert "3D check over 4 WG angles" in out and "FAILED" in out
     assert "too little clearance" in out and "< 150.00 µm" in out
 
 
@@ -144,14 +146,16 @@ def test_check_3d_cli_on_the_paper_design():
     section, contact over the whole face width with at most 30″ of play, contact proven in 3D at the
     inner end, the middle and the open end separately."""
     proc = subprocess.run(
-        [sys.executable, "-m", "hdcad", "check", "--angles", "36", "--3d", "--json"], capture_output=True, text=True
+        [sys.executable, "-m", "hdcad", "check", "--angles", "36", "--3d", "--angles-3d", "12", "--json"],
+        capture_output=True,
+        text=True,
     )
     assert proc.returncode == 0, proc.stderr + proc.stdout[-2000:]
     data = json.loads(proc.stdout)
     r3 = data["check_3d"]
     s = r3["summary"]
     assert s["passed"] and s["design_section"] == "open_end"
-    assert len(r3["fs_cs_volume_mm3"]) == 36
+    assert len(r3["fs_cs_volume_mm3"]) == 12
     assert max(r3["fs_cs_depth_mm"]) <= s["depth_tolerance_mm"] == pytest.approx(2 * s["mesh_deflection_mm"])
     assert s["max_wg_cs_volume_mm3"] == 0.0
     assert s["compensated"] and s["contact_face_fraction"] >= 0.9

@@ -3,7 +3,7 @@ standard, and plates PrusaSlicer slices as they are laid out.
 
 The printable templates are the ones with a ``print:`` section. ``hdcad build <template> --check``
 runs once per template here (in-process, through the command line's ``main``); its plates are
-sliced by the real ``prusa-slicer`` at coarse settings (0.3 mm layers, one perimeter, no infill:
+sliced by the real ``prusa-slicer`` at coarse settings (a 1 mm nozzle, 0.8 mm layers, one perimeter, no infill:
 the test is about the plate, not the print quality).
 """
 
@@ -26,11 +26,27 @@ pytestmark = pytest.mark.cad
 
 REPO = Path(__file__).parent.parent
 PRINTABLE = sorted(p for p in (REPO / "templates").glob("*.yaml") if "\nprint:" in p.read_text())
-COARSE = (
+COARSE = (  # a 1 mm nozzle at 0.8 mm layers: half the slicing time of a 0.4 mm nozzle at 0.3 mm
+    "--nozzle-diameter",
+    "1.0",
     "--layer-height",
-    "0.3",
+    "0.8",
     "--first-layer-height",
-    "0.3",
+    "0.8",
+    *(  # extrusion widths from the nozzle (the default 0.45 mm cannot lay a 0.8 mm layer)
+        arg
+        for key in (
+            "extrusion-width",
+            "first-layer-extrusion-width",
+            "perimeter-extrusion-width",
+            "external-perimeter-extrusion-width",
+            "infill-extrusion-width",
+            "solid-infill-extrusion-width",
+            "top-infill-extrusion-width",
+            "support-material-extrusion-width",
+        )
+        for arg in (f"--{key}", "0")
+    ),
     "--perimeters",
     "1",
     "--fill-density",
@@ -174,7 +190,7 @@ def test_prusaslicer_slices_every_plate_as_laid_out(printed, tmp_path):
     for plate, result in zip(plates, results):
         # the G-code's own summary
         assert result["filament_used_mm"] > 0.0 and result["estimated_time_normal_s"] > 0.0, plate.name
-        assert result["config"]["layer_height"] == "0.3"
+        assert result["config"]["layer_height"] == "0.8" and result["config"]["nozzle_diameter"] == "1"
         section = math.pi * (1.75 / 2.0) ** 2 / 1000.0
         assert result["filament_used_cm3"] == pytest.approx(result["filament_used_mm"] * section, abs=0.006)
 

@@ -125,7 +125,8 @@ def _run_stages(spec, folder: Path, stages) -> dict:
         (folder / "check.json").write_text(json.dumps(report, indent=2), encoding="utf-8")
         checks["check"] = report["summary"]
     if "build" in stages:
-        result = pipeline.build(design, folder)
+        # one process per variant: the batch runs its variants side by side on the cores already
+        result = pipeline.build(design, folder, background=False)
         checks["build"] = {"files": result.report["files"], "checks_passed": result.checks_passed}
     return {"summary": design.summary_dict(), "checks": checks}
 

@@ -167,7 +167,9 @@ def _clean(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     F = F[keep]
     area2 = np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
     F = F[area2 > 1e-18]
-    used = np.unique(F)
+    referenced = np.zeros(V.shape[0], dtype=bool)
+    referenced[F.reshape(-1)] = True
+    used = np.flatnonzero(referenced)  # = np.unique(F), in linear time (a hash unique took 50 ms a part)
     remap = np.full(V.shape[0], -1, dtype=np.int64)
     remap[used] = np.arange(used.size)
     return V[used], remap[F]
