@@ -10,13 +10,20 @@ own stages. Its arguments and results cross by pickle (solids by
 With ``enabled=False`` each job runs at once in the calling process, with the same results and
 the same errors; that is the choice on a one-core machine, inside a daemon process (which may not
 start children: a Dask worker) and when ``HDCAD_BACKGROUND=0``.
+
+The worker never runs the caller's script: a spawned process normally imports the parent's
+``__main__`` again, which would run a script without an ``if __name__ == "__main__":`` guard a
+second time; the worker is started with ``__main__`` hidden, so it imports only what its jobs need.
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
-from collections.abc import Callable
+import sys
+import types
+from collections.abc import Callable, Iterator
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any
@@ -35,6 +42,19 @@ def background_default() -> bool:
     if multiprocessing.current_process().daemon:
         return False
     return (os.cpu_count() or 1) >= 2
+
+
+@contextlib.contextmanager
+def _main_hidden() -> Iterator[None]:
+    """``sys.modules["__main__"]`` replaced by an empty module while a worker is spawned (the spawn
+    reads it to tell the worker what to import as its main)."""
+    main = sys.modules.get("__main__")
+    sys.modules["__main__"] = types.ModuleType("__main__")
+    try:
+        yield
+    finally:
+        if main is not None:
+            sys.modules["__main__"] = main
 
 
 class BackgroundJobs:
@@ -66,7 +86,8 @@ class BackgroundJobs:
             done: Future = Future()
             done.set_result(fn(*args))
             return done
-        future = self._pool.submit(fn, *args)
+        with _main_hidden():  # the worker is spawned by the first submit
+            future = self._pool.submit(fn, *args)
         self._what[id(future)] = what
         return future
 

@@ -91,3 +91,21 @@ def test_solids_cross_exactly_with_label_and_colour():
         assert np.array_equal(before, after), name  # bit for bit: no float32 location on the way
         assert got.volume == shape.volume, name
     assert len(back["bearing_balls"].solids()) == 3
+
+
+def test_a_script_without_a_main_guard_runs_once(tmp_path):
+    """A user's script that builds at module level: the worker does not run it a second time."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "unguarded.py"
+    script.write_text(
+        "import os\n"
+        "from hdcad.background import BackgroundJobs\n"
+        "print('script ran', flush=True)\n"
+        "with BackgroundJobs(True) as jobs:\n"
+        "    print('worker', jobs.result(jobs.submit('a pid', os.getpid)) != os.getpid(), flush=True)\n"
+    )
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines() == ["script ran", "worker True"]
