@@ -68,6 +68,7 @@ class BackgroundJobs:
         self.enabled = background_default() if enabled is None else bool(enabled)
         self._pool: ProcessPoolExecutor | None = None
         self._what: dict[int, str] = {}
+        self._futures: list[Future] = []
 
     def __enter__(self) -> BackgroundJobs:
         if self.enabled:
@@ -89,7 +90,15 @@ class BackgroundJobs:
         with _main_hidden():  # the worker is spawned by the first submit
             future = self._pool.submit(fn, *args)
         self._what[id(future)] = what
+        self._futures.append(future)
         return future
+
+    def raise_failed(self) -> None:
+        """Raise the error of a job that has failed already (so that the caller stops now, not
+        when it asks for that job's result)."""
+        for future in self._futures:
+            if future.done() and not future.cancelled() and future.exception() is not None:
+                self.result(future)
 
     def result(self, future: Future) -> Any:
         """The job's value; its error re-raised here (hdcad's errors keep their message)."""

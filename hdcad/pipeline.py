@@ -818,6 +818,7 @@ def build(
         t0 = time.perf_counter()
         built = build_solids(design)
         timings["solids"] = time.perf_counter() - t0
+        jobs.raise_failed()
 
         def shipped(parts: dict) -> dict:
             return pack_shapes(parts) if jobs.enabled else parts
@@ -868,6 +869,7 @@ def build(
         if mounted and ("3mf" in formats or check):  # assembly.3mf, the mounted-assembly check
             assembly_meshes = mounted_meshes(design, built, mounted, check_meshes_in, math.radians(wg_angle), angular)
         timings["tessellate"] = time.perf_counter() - t0
+        jobs.raise_failed()
         t0 = time.perf_counter()
         if "stl" in formats:
             stage("STL files")

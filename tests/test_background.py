@@ -45,6 +45,18 @@ def test_an_error_in_the_second_process_is_raised_with_its_key_and_value():
     assert "must be positive" in str(caught.value)
 
 
+def test_a_failed_job_is_raised_at_the_next_stage_not_only_at_its_result():
+    import time
+
+    with BackgroundJobs(True) as jobs:
+        jobs.submit("refusing", refuse, -3)
+        deadline = time.monotonic() + 60.0
+        with pytest.raises(SpecError, match="must be positive"):
+            while time.monotonic() < deadline:
+                jobs.raise_failed()
+                time.sleep(0.05)
+
+
 def test_a_dead_worker_is_a_kernel_error_saying_what_it_was_doing():
     with BackgroundJobs(True) as jobs:
         future = jobs.submit("writing the STEP files", die, 3)
