@@ -806,14 +806,10 @@ def build(
         if formats & {"dxf", "svg"}:
             stage("tooth profiles")
             side["profiles"] = jobs.submit("writing the tooth profiles", _profiles_job, design, folder, formats)
+        checked: dict[str, Any] = {}  # check → its job's future: (report, seconds)
         if check:
             stage("2D check")
-            t0 = time.perf_counter()
-            report_2d = check_2d(design)
-            timings["check_2d"] = time.perf_counter() - t0
-            checks["check_2d"] = report_2d["summary"]
-            if not report_2d["summary"]["passed"]:
-                failures.append(f"2D check: {report_2d['summary']['reason']}")
+            checked["check_2d"] = jobs.submit("the 2D check", _timed_job, check_2d, design)
         stage("solids")
         t0 = time.perf_counter()
         built = build_solids(design)
@@ -881,6 +877,9 @@ def build(
             stage("print plates")
             files.update(write_plates(design, meshes, printable, folder))
         timings["mesh_files"] = time.perf_counter() - t0
+        if check and "stl" in formats:
+            stage("mesh checks")
+            checked["meshes"] = jobs.submit("checking the STL files", _timed_job, check_meshes, folder)
         if check:
             stage("3D check")
             t0 = time.perf_counter()
@@ -901,19 +900,23 @@ def build(
                 timings["check_mounted"] = time.perf_counter() - t0
                 if not checks["mounted_assembly"]["passed"]:
                     failures.append(f"mounted assembly: {checks['mounted_assembly']['reason']}")
-            if "stl" in formats:
-                stage("mesh checks")
-                t0 = time.perf_counter()
-                checks["meshes"] = check_meshes(folder)
-                timings["mesh_checks"] = time.perf_counter() - t0
-                if not checks["meshes"]["summary"]["passed"]:
-                    failures.append(f"mesh check: {checks['meshes']['summary']['reason']}")
         t0 = time.perf_counter()
         for name, future in side.items():  # the background jobs' files (their own seconds)
             written, timings[name] = jobs.result(future)
             files.update(written)
-        if jobs.enabled and side:
+        if "check_2d" in checked:
+            report_2d, timings["check_2d"] = jobs.result(checked["check_2d"])
+            checks["check_2d"] = report_2d["summary"]
+            if not report_2d["summary"]["passed"]:
+                failures.insert(0, f"2D check: {report_2d['summary']['reason']}")
+        if "meshes" in checked:
+            checks["meshes"], timings["mesh_checks"] = jobs.result(checked["meshes"])
+            if not checks["meshes"]["summary"]["passed"]:
+                failures.append(f"mesh check: {checks['meshes']['summary']['reason']}")
+        if jobs.enabled and (side or checked):
             timings["background_wait"] = time.perf_counter() - t0
+        order = ("check_2d", "check_3d", "check_3d_per_angle", "mounted_assembly", "meshes")
+        checks = {key: checks[key] for key in order if key in checks}  # report.json's order
         names = sorted(set(files) | {k for k in kept if (target / k).is_file()}) + (
             ["report.html"] if "html" in formats else []
         )
@@ -942,6 +945,12 @@ def build(
         timings["total"] = time.perf_counter() - t_start  # report.json has every stage, the HTML's too
         write_text_atomic(folder / "report.json", report_text(report))
     return BuildResult(report, target, not failures, failures)
+
+
+def _timed_job(fn, *args) -> tuple[Any, float]:
+    """Background job of :func:`build`: ``fn(*args)`` and its seconds (a check)."""
+    t0 = time.perf_counter()
+    return fn(*args), time.perf_counter() - t0
 
 
 def _profiles_job(design: DriveDesign, folder: Path, formats) -> tuple[dict[str, Path], float]:
