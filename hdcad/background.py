@@ -67,8 +67,7 @@ class BackgroundJobs:
     def __init__(self, enabled: bool | None = None):
         self.enabled = background_default() if enabled is None else bool(enabled)
         self._pool: ProcessPoolExecutor | None = None
-        self._what: dict[int, str] = {}
-        self._futures: list[Future] = []
+        self._what: dict[Future, str] = {}  # each job submitted to the worker: what it does
 
     def __enter__(self) -> BackgroundJobs:
         if self.enabled:
@@ -89,14 +88,13 @@ class BackgroundJobs:
             return done
         with _main_hidden():  # the worker is spawned by the first submit
             future = self._pool.submit(fn, *args)
-        self._what[id(future)] = what
-        self._futures.append(future)
+        self._what[future] = what
         return future
 
     def raise_failed(self) -> None:
         """Raise the error of a job that has failed already (so that the caller stops now, not
         when it asks for that job's result)."""
-        for future in self._futures:
+        for future in self._what:
             if future.done() and not future.cancelled() and future.exception() is not None:
                 self.result(future)
 
@@ -105,7 +103,7 @@ class BackgroundJobs:
         try:
             return future.result()
         except BrokenProcessPool as err:
-            what = self._what.get(id(future), "a background job")
+            what = self._what.get(future, "a background job")
             raise KernelError(
                 f"{what} in the background process",
                 f"the process ended without an answer (out of memory?); run again with {ENVIRONMENT_SWITCH}=0",

@@ -781,7 +781,14 @@ def build(
     from .design.names import MACHINED_PARTS
     from .fileio import staged_folder, write_text_atomic
     from .mesh.files import write_3mf, write_stl
-    from .outputs import bill_of_materials, part_properties, printed_parts, write_plates, write_report_html
+    from .outputs import (
+        bill_of_materials,
+        part_properties,
+        printed_parts,
+        write_plates,
+        write_profiles,
+        write_report_html,
+    )
     from .report.document import report_document
 
     def stage(name: str) -> None:
@@ -805,7 +812,9 @@ def build(
         side: dict[str, Any] = {}  # stage → its job's future: (files written, seconds)
         if formats & {"dxf", "svg"}:
             stage("tooth profiles")
-            side["profiles"] = jobs.submit("writing the tooth profiles", _profiles_job, design, folder, formats)
+            side["profiles"] = jobs.submit(
+                "writing the tooth profiles", _timed_job, write_profiles, design, folder, formats
+            )
         checked: dict[str, Any] = {}  # check → its job's future: (report, seconds)
         if check:
             stage("2D check")
@@ -822,7 +831,9 @@ def build(
         if "drawings" in formats:
             stage("shop drawings")
             drawn = {p: built.parts[p] for p in MACHINED_PARTS if p in built.parts}
-            side["drawings"] = jobs.submit("drawing the shop sheets", _drawings_job, design, shipped(drawn), folder)
+            side["drawings"] = jobs.submit(
+                "drawing the shop sheets", _timed_job, _drawings, design, shipped(drawn), folder
+            )
         dims = design.dimensions
         wg_angle = spec.outputs.assembly_wg_angle_deg if wg_angle_deg is None else float(wg_angle_deg)
         mounted_timings: dict = {}
@@ -840,7 +851,7 @@ def build(
         if "step" in formats:
             stage("STEP files")
             side["step"] = jobs.submit(
-                "writing the STEP files", _step_job, shipped(part_files), shipped(mounted), folder
+                "writing the STEP files", _timed_job, _step_files, shipped(part_files), shipped(mounted), folder
             )
         printable = printed_parts(design, built) if "3mf" in formats else []
         mesh_names = list(part_files) if "stl" in formats else printable
@@ -948,36 +959,25 @@ def build(
 
 
 def _timed_job(fn, *args) -> tuple[Any, float]:
-    """Background job of :func:`build`: ``fn(*args)`` and its seconds (a check)."""
+    """Background job of :func:`build`: ``fn(*args)`` and its seconds."""
     t0 = time.perf_counter()
     return fn(*args), time.perf_counter() - t0
 
 
-def _profiles_job(design: DriveDesign, folder: Path, formats) -> tuple[dict[str, Path], float]:
-    """Background job of :func:`build`: the tooth profiles (their files, seconds)."""
-    from .outputs import write_profiles
-
-    t0 = time.perf_counter()
-    return write_profiles(design, folder, formats), time.perf_counter() - t0
-
-
-def _drawings_job(design: DriveDesign, parts: dict, folder: Path) -> tuple[dict[str, Path], float]:
-    """Background job of :func:`build`: the shop drawings of ``parts`` (solids, or packed solids)."""
+def _drawings(design: DriveDesign, parts: dict, folder: Path) -> dict[str, Path]:
+    """The shop drawings of ``parts`` (solids, or solids packed by :mod:`hdcad.cad.transport`)."""
     from .cad.transport import unpack_shapes
     from .outputs import write_drawings
 
-    t0 = time.perf_counter()
-    return write_drawings(design, unpack_shapes(parts), folder), time.perf_counter() - t0
+    return write_drawings(design, unpack_shapes(parts), folder)
 
 
-def _step_job(parts: dict, mounted: dict, folder: Path) -> tuple[dict[str, Path], float]:
-    """Background job of :func:`build`: one STEP per part and the mounted ``assembly.step``."""
+def _step_files(parts: dict, mounted: dict, folder: Path) -> dict[str, Path]:
+    """One STEP per part and the mounted ``assembly.step`` (solids, or packed solids)."""
     from .cad.export import write_step_files
     from .cad.transport import unpack_shapes
 
-    t0 = time.perf_counter()
-    written = write_step_files(unpack_shapes(parts), folder, assembly_parts=unpack_shapes(mounted) or None)
-    return written, time.perf_counter() - t0
+    return write_step_files(unpack_shapes(parts), folder, assembly_parts=unpack_shapes(mounted) or None)
 
 
 def mounted_meshes(design: DriveDesign, built, mounted: dict, known: dict, wg_angle: float, angular: float) -> dict:

@@ -431,6 +431,7 @@ def test_background_files_equal_the_files_written_in_this_process(drive, built_d
     from solids sent across by hdcad.cad.transport): the same files as written here, in this process,
     from this module's own build of the same design."""
     from hdcad.cad.export import write_step_files
+    from hdcad.design.names import MACHINED_PARTS
     from hdcad.outputs import write_profiles
 
     _, files, report = exported
@@ -441,9 +442,8 @@ def test_background_files_equal_the_files_written_in_this_process(drive, built_d
             assert path.read_bytes() == files[name].read_bytes(), name
         else:
             assert _dxf_body(path) == _dxf_body(files[name]), name
-    made = ("flexspline", "circular_spline", "wave_generator_cam", "wave_generator_retainer")
-    steps = write_step_files({n: built_drive.parts[n] for n in made}, tmp_path)
-    for name in made:
+    steps = write_step_files({n: built_drive.parts[n] for n in MACHINED_PARTS}, tmp_path)
+    for name in MACHINED_PARTS:
         assert _step_body(steps[f"{name}.step"]) == _step_body(files[f"{name}.step"]), name
 
 
