@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import io
 import math
+import re
 import time
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
@@ -792,6 +793,20 @@ def _num(x: float) -> str:
     return "0" if text in ("-0", "") else text
 
 
+_TRAILING_ZEROS = re.compile(r"\.?0+(?= |$)")
+_NEGATIVE_ZERO = re.compile(r"(?<![0-9.])-0(?= |$)")
+
+
+def _nums(values: np.ndarray) -> list[str]:
+    """:func:`_num` of many numbers at once (one C-level format and two regular expressions
+    instead of a Python call per number: the SVG profiles hold about 800 000 numbers)."""
+    if values.size == 0:
+        return []
+    text = " ".join(["%.7f"] * values.size) % tuple(values.tolist())
+    text = _NEGATIVE_ZERO.sub("0", _TRAILING_ZEROS.sub("", text))
+    return text.split(" ")
+
+
 def svg_path_data(curve: Curve) -> str:
     """SVG path data of one curve, in model coordinates (y up; the drawing flips the y axis)."""
     p0 = curve.chain_start
@@ -802,8 +817,8 @@ def svg_path_data(curve: Curve) -> str:
             q0, q1, q2 = pieces[:, 0], pieces[:, 1], pieces[:, 2]
             pieces = np.stack([q0, q0 + 2 / 3 * (q1 - q0), q2 + 2 / 3 * (q1 - q2), q2], axis=1)
         pieces[0, 0], pieces[-1, -1] = curve.chain_start, curve.chain_end
-        for piece in pieces:
-            out.append("C " + " ".join(f"{_num(x)} {_num(y)}" for x, y in piece[1:]))
+        nums = _nums(pieces[:, 1:].reshape(-1))
+        out.extend("C " + " ".join(nums[i : i + 6]) for i in range(0, len(nums), 6))
     elif isinstance(curve, ArcCurve):
         end = curve.chain_end
         large = 1 if abs(curve.sweep) > math.pi else 0
