@@ -627,7 +627,7 @@ def assembly_3d(
         if name in given and math.isclose(have.get(name, math.nan), lin, rel_tol=1e-9)
     }
     if set(reuse) != set(wanted):
-        from .cad.export import tessellate_parts
+        from .cad.export import mesh_parts
 
         coning = coning_law(design.params, design.dimensions, s)
         wg = local_curve(design.params, float(coning.delta_at(design.dimensions.z_wave_generator)))
@@ -643,7 +643,7 @@ def assembly_3d(
             kit=False,
         )
         todo = {name: built.parts[name] for name in wanted if name not in reuse}
-        made, _ = tessellate_parts(todo, {name: wanted[name] for name in todo}, s.angular_deflection, built.lofted)
+        made = mesh_parts(todo, {name: wanted[name] for name in todo}, s.angular_deflection, built.lofted)
         reuse.update(made)
     return Assembly3D(design, reuse, s)
 
@@ -773,10 +773,6 @@ def build(
         SpecError: the output folder cannot be written.
     """
     from .background import BackgroundJobs
-    from .cad.export import tessellate_parts
-    from .cad.mounted import bearing_as_bought, mounted_parts
-    from .cad.transport import pack_shapes
-    from .check.mounted import check_mounted_assembly
     from .design.fits import drive_fits, fits_document, retention_tolerances
     from .design.names import MACHINED_PARTS
     from .fileio import staged_folder, write_text_atomic
@@ -819,6 +815,13 @@ def build(
         if check:
             stage("2D check")
             checked["check_2d"] = jobs.submit("the 2D check", _timed_job, check_2d, design)
+        # the CAD and check layers are imported once the background process is started (importing
+        # build123d takes about 3 s, which the background process's own start-up then overlaps)
+        from .cad.export import mesh_parts, tessellate_parts
+        from .cad.mounted import bearing_as_bought, mounted_parts
+        from .cad.transport import pack_shapes
+        from .check.mounted import check_mounted_assembly
+
         stage("solids")
         t0 = time.perf_counter()
         built = build_solids(design)
@@ -868,7 +871,7 @@ def build(
                 for n in ("bearing_outer_race", "bearing_inner_race", "wave_generator_retainer")
                 if n in built.parts and n not in check_meshes_in
             ]
-            made, _ = tessellate_parts(
+            made = mesh_parts(
                 {n: built.parts[n] for n in races}, export_deflections(design, races), angular, built.lofted
             )
             check_meshes_in.update(made)
@@ -989,7 +992,7 @@ def mounted_meshes(design: DriveDesign, built, mounted: dict, known: dict, wg_an
     ``built.parts``) where it has them; only the rest is tessellated (the deformed FS, the parts
     ``known`` lacks).
     """
-    from .cad.export import tessellate_parts
+    from .cad.export import mesh_parts
     from .cad.mounted import WG_PART_NAMES
 
     c, s = math.cos(-wg_angle), math.sin(-wg_angle)
@@ -999,7 +1002,7 @@ def mounted_meshes(design: DriveDesign, built, mounted: dict, known: dict, wg_an
         for name, shape in mounted.items()
         if name == "flexspline" or name not in known
     }
-    made, _ = tessellate_parts(todo, export_deflections(design, list(todo)), angular, frozenset({"flexspline"}))
+    made = mesh_parts(todo, export_deflections(design, list(todo)), angular, frozenset({"flexspline"}))
     out = {}
     for name in mounted:
         V, F = made[name] if name in made else known[name]

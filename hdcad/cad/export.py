@@ -66,29 +66,48 @@ def write_step_files(
     return written
 
 
+def _deflection_of(name: str, deflection: float | dict[str, float]) -> float:
+    return deflection[name] if isinstance(deflection, dict) else part_deflection(name, deflection)
+
+
+def mesh_parts(
+    parts: dict[str, bd.Shape],
+    deflection: float | dict[str, float],
+    angular_deflection: float = DEFAULT_ANGULAR_DEFLECTION,
+    lofted=frozenset(),
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Meshes of the parts at an absolute deflection (one value, or one per part name).
+
+    ``lofted``: names of parts with lofted tooth faces (see :func:`hdcad.cad.tessellate.tessellate`).
+
+    Returns:
+        {part: (V, F)}.
+    """
+    meshes = {}
+    for name, shape in parts.items():
+        meshes[name] = tessellate(shape, _deflection_of(name, deflection), angular_deflection, lofted=name in lofted)
+    return meshes
+
+
 def tessellate_parts(
     parts: dict[str, bd.Shape],
     deflection: float | dict[str, float],
     angular_deflection: float = DEFAULT_ANGULAR_DEFLECTION,
     lofted=frozenset(),
 ) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]], dict[str, dict]]:
-    """Meshes of the parts at an absolute deflection (one value, or one per part name).
-
-    ``lofted``: names of parts with lofted tooth faces, meshed from their edges (see
-    :func:`hdcad.cad.tessellate.tessellate`, ``control_surface``).
+    """:func:`mesh_parts` and the facts of each mesh for the report (the B-rep volume costs up to
+    half a second on a lofted flexspline: callers that only need the meshes call :func:`mesh_parts`).
 
     Returns:
         ({part: (V, F)}, {part: facts}) with triangles, deflection, mesh and B-rep volume per part.
     """
-    meshes, info = {}, {}
-    for name, shape in parts.items():
-        lin = deflection[name] if isinstance(deflection, dict) else part_deflection(name, deflection)
-        V, F = tessellate(shape, lin, angular_deflection, lofted=name in lofted)
-        meshes[name] = (V, F)
+    meshes = mesh_parts(parts, deflection, angular_deflection, lofted)
+    info = {}
+    for name, (V, F) in meshes.items():
         info[name] = {
             "triangles": int(F.shape[0]),
-            "deflection_mm": lin,
+            "deflection_mm": _deflection_of(name, deflection),
             "mesh_volume_mm3": mesh_volume(V, F),
-            "brep_volume_mm3": float(shape.volume),
+            "brep_volume_mm3": float(parts[name].volume),
         }
     return meshes, info
