@@ -16,8 +16,9 @@ Per template (kept cheap so that the whole gate stays within a few minutes on 2 
   than the mesh tolerance 2ε at every angle, the WG clear of the CS, and, section by section across
   the face width, no penetration and the load carried over at least the spec's
   ``check.min_contact_face_fraction`` of it;
-- for the smallest and the largest cup and both printable drives (:data:`MOUNTED_CHECKED`; the
-  paper design in ``test_mounted.py``), the mounted flexspline as ``assembly.step`` holds it (the
+- for the smallest and the largest cup (:data:`MOUNTED_CHECKED`; the paper design in
+  ``test_mounted.py``, the printable drives by their ``hdcad build --check`` in
+  ``test_printing.py``), the mounted flexspline as ``assembly.step`` holds it (the
   B-rep lofted from its deformed sections at WG angle 0, about 15 s of CPU each): one valid solid
   whose mesh meets the CS no deeper than the mesh tolerance, and the mounted-assembly check of
   ``hdcad build --check`` (:func:`hdcad.check.mounted.check_mounted_assembly`) on it with the
@@ -40,9 +41,11 @@ from hdcad.check.mounted import check_mounted_assembly
 from hdcad.pipeline import assembly_3d
 
 TEMPLATES = sorted((Path(__file__).parent.parent / "templates").glob("*.yaml"))
-MOUNTED_CHECKED = ("cup-14-50", "cup-32-120", "print-40", "print-80")
+MOUNTED_CHECKED = ("cup-14-50", "cup-32-120")
 """Templates whose mounted FS B-rep the gate builds and checks against the CS (all 13 passed when
-this was written)."""
+this was written). The printable templates' mounted FS is checked by the mounted-assembly check of
+their ``hdcad build --check`` (``test_printing.py``), the paper design's by ``test_mounted.py`` and
+the paper build."""
 GATE_ANGLES = 12
 """WG angles of the gate's 3D check: a third of the default's cost. Each angle meets the CS teeth
 at another tooth phase (the states φ + 2πk/Zr of one angle are the phases of all its teeth), so 12

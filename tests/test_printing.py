@@ -111,6 +111,16 @@ def test_a_printable_template_builds_and_passes_every_check(printed):
     assert checks["check_2d"]["passed"] and checks["check_3d"]["passed"] and checks["meshes"]["summary"]["passed"]
     s3 = checks["check_3d"]
     assert s3["contact_face_fraction"] >= 0.9 and s3["max_fs_cs_depth_mm"] <= s3["depth_tolerance_mm"]
+    # the mounted flexspline B-rep (as assembly.step and assembly.3mf hold it) on the CS and the WG:
+    # no clash, the press fit the 3D check's, the teeth engaged both ways
+    mounted = checks["mounted_assembly"]
+    assert mounted["passed"], mounted["reason"]
+    assert mounted["fs_cs_depth_mm"] <= s3["depth_tolerance_mm"]
+    press = mounted["press_fit"]
+    assert press is not None
+    assert abs(press["volume_mm3"] - press["check_3d_volume_mm3"]) <= press["allowed_difference_mm3"]
+    engaged = mounted["engagement"]
+    assert min(engaged["depth_ccw_mm"], engaged["depth_cw_mm"]) > s3["depth_tolerance_mm"]
 
 
 def test_the_designed_backlash_is_the_flank_clearance(printed):
