@@ -662,3 +662,26 @@ def test_a_corner_in_a_flank_splits_the_spline():
         100, False, (Segment("root", "arc", root, np.zeros(2), 30.0), Segment("right_flank", "spline", up))
     )
     assert [type(c).__name__ for c in pitch_curves(smooth)] == ["ArcCurve", "FlankSpline"]
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(
+        st.one_of(
+            st.floats(min_value=-1e4, max_value=1e4, allow_nan=False),
+            st.sampled_from([0.0, -0.0, 1e-9, -1e-9, 4e-8, -4e-8, 100.0, -100.0, 10.5, -0.5]),
+        ),
+        min_size=1,
+        max_size=60,
+    )
+)
+def test_svg_numbers_formatted_at_once_read_as_one_by_one(values):
+    """The SVG writer formats a curve's numbers in one pass (:func:`_nums`); each must be the text
+    the one-number formatter :func:`_num` gives (no trailing zeros, no "-0"), and read back within
+    half a unit of the seventh decimal."""
+    from hdcad.drawing.profiles import _num, _nums
+
+    texts = _nums(np.asarray(values, dtype=float))
+    assert texts == [_num(v) for v in values]
+    assert all(t != "-0" and not (("." in t) and t.endswith("0")) for t in texts)
+    assert np.allclose([float(t) for t in texts], values, rtol=0.0, atol=5.0000001e-8)
